@@ -20,8 +20,8 @@
 //! point), so importers that resolve a jump differently (left or right value) still agree.
 
 use crate::demo::master::Fmu;
-use crate::description::ModelDescription;
 use flexible_link_piezo::model::motion::CycloidalMove;
+use fmi2_description::ModelDescription;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

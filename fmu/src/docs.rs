@@ -1,7 +1,7 @@
 //! The FMU's `documentation/index.html` and the README's variables table, both generated from
 //! the model description so that neither can drift from the interface.
 
-use crate::description::{ModelDescription, Variable};
+use fmi2_description::{ModelDescription, Variable};
 use std::fmt::Write;
 
 /// The fmpy example shown in the documentation and the README: a 90° cycloidal move of the motor.

@@ -4,11 +4,11 @@
 
 mod crosscheck;
 mod demo;
-mod description;
+
 mod docs;
 mod pack;
 
-use description::ModelDescription;
+use fmi2_description::ModelDescription;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 

@@ -92,7 +92,7 @@ impl Beam {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::mesh::Segment;
+    use crate::mesh::Segment;
 
     fn uniform(n: usize) -> Beam {
         let s = Segment {

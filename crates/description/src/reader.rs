@@ -1,64 +1,89 @@
-//! Reading the parts of an FMI 2.0 `modelDescription.xml` that the packer and the generated
-//! documentation need: the model's identity, its Co-Simulation flags, the default experiment,
-//! and every scalar variable with its causality, variability, type, unit and start value.
+//! Reading an FMI 2.0 `modelDescription.xml` with quick-xml: the model's identity, its
+//! Co-Simulation flags, the default experiment, the log categories and every scalar variable
+//! with its causality, variability, type, unit, start value and bounds.
 
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
 use std::collections::BTreeMap;
 use std::fmt;
 
-/// One `<ScalarVariable>` and its type element.
+/// One `<ScalarVariable>` and its type element, attributes as written (FMI defaults filled in).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variable {
+    /// The variable's name, e.g. `natural_frequency[1]`.
     pub name: String,
+    /// Its value reference.
     pub value_reference: u32,
+    /// Its description (empty when the attribute is absent).
     pub description: String,
     /// FMI 2.0 default when absent: `local`.
     pub causality: String,
     /// FMI 2.0 default when absent: `continuous`.
     pub variability: String,
+    /// The `initial` attribute, if written.
     pub initial: Option<String>,
     /// `Real`, `Integer`, `Boolean`, `String` or `Enumeration`.
     pub type_name: String,
     /// The unit of the variable, or of its declared type when the variable names none.
     pub unit: Option<String>,
+    /// The type element's `start`, as written.
     pub start: Option<String>,
+    /// The type element's `min`, as written.
     pub min: Option<String>,
+    /// The type element's `max`, as written.
     pub max: Option<String>,
 }
 
 /// The `<DefaultExperiment>` attributes.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct DefaultExperiment {
+    /// `startTime`, as written.
     pub start_time: Option<String>,
+    /// `stopTime`, as written.
     pub stop_time: Option<String>,
+    /// `tolerance`, as written.
     pub tolerance: Option<String>,
+    /// `stepSize`, as written.
     pub step_size: Option<String>,
 }
 
-/// What the tool reads of a model description.
+/// What the project reads of a model description.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ModelDescription {
+    /// `fmiVersion` (must be `2.0` for the project's FMUs).
     pub fmi_version: String,
+    /// `modelName`.
     pub model_name: String,
+    /// `guid`, as written.
     pub guid: String,
+    /// `description` (empty when absent).
     pub description: String,
+    /// `version`, if written.
     pub version: Option<String>,
+    /// `generationTool`, if written.
     pub generation_tool: Option<String>,
     /// `modelIdentifier` of the `<CoSimulation>` element; `None` if there is none.
     pub cs_model_identifier: Option<String>,
     /// Every attribute of `<CoSimulation>` but the identifier, in document order.
     pub cs_flags: Vec<(String, String)>,
+    /// Whether the description also declares `<ModelExchange>`.
+    pub has_model_exchange: bool,
+    /// The `<DefaultExperiment>`, if any.
     pub default_experiment: Option<DefaultExperiment>,
     /// `<Unit name=…>` of the UnitDefinitions, in document order.
     pub units: Vec<String>,
+    /// `(name, description)` of each `<Category>` of the LogCategories, in document order.
     pub log_categories: Vec<(String, String)>,
+    /// Every `<ScalarVariable>`, in document order (index = position + 1).
     pub variables: Vec<Variable>,
 }
 
 /// Why a model description could not be read.
 #[derive(Debug, Clone, PartialEq)]
-pub struct DescriptionError(pub String);
+pub struct DescriptionError(
+    /// What is wrong, for the message.
+    pub String,
+);
 
 impl fmt::Display for DescriptionError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -161,6 +186,7 @@ impl ModelDescription {
                         .filter(|(k, _)| k != "modelIdentifier")
                         .collect();
                 }
+                (Some("fmiModelDescription"), "ModelExchange") => md.has_model_exchange = true,
                 (Some("fmiModelDescription"), "DefaultExperiment") => {
                     let get = |k: &str| attrs.get(k).cloned();
                     md.default_experiment = Some(DefaultExperiment {
@@ -260,7 +286,6 @@ impl ModelDescription {
     }
 
     /// The variable of that name.
-    #[cfg(test)]
     pub fn variable_named(&self, name: &str) -> Option<&Variable> {
         self.variables.iter().find(|v| v.name == name)
     }

@@ -1,0 +1,18 @@
+//! The project's one reader of FMI 2.0 `modelDescription.xml` files.
+//!
+//! - [`reader`]: parses a description ([`ModelDescription`], quick-xml) for the packer, the
+//!   generated documentation and the demo;
+//! - [`guid`]: the content GUID, a hash of the description with its guid value blanked, so the
+//!   GUID changes exactly when the interface does;
+//! - [`codegen`]: the Rust source each FMU's build script writes from its description: the
+//!   GUID, the model identifier, the log categories, one constant per value reference and the
+//!   variable table. The FMI glue names variables only through these, so an FMU's XML and its
+//!   code cannot drift apart.
+
+pub mod codegen;
+pub mod guid;
+pub mod reader;
+
+pub use codegen::{check_for_export, generate};
+pub use guid::{blank_guid, content_guid};
+pub use reader::{DefaultExperiment, DescriptionError, ModelDescription, Variable};
