@@ -6,18 +6,23 @@ use nalgebra::DVector;
 use super::mesh::Mesh;
 use super::params::Parameters;
 
+/// The actuator as the model sees it: where its moment pair acts and how the driver limits it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PiezoPatch {
     /// Unit moment pair over the free DOFs: −1 at the inner node's ψ, +1 at the outer's, so a
-    /// positive voltage makes v″ > 0 over the patch (SPEC.md).
+    /// positive voltage makes v″ > 0 over the patch (docs/MODEL.md, section Piezo actuator).
     pub load_shape: DVector<f64>,
     /// d1 [N·m/V].
     pub piezo_constant: f64,
+    /// Lowest voltage the driver delivers [V] (0 for a one-sided driver).
     pub voltage_min: f64,
+    /// Highest voltage the driver delivers [V].
     pub voltage_max: f64,
 }
 
 impl PiezoPatch {
+    /// The patch bounded by mesh nodes `inner` < `outer` (node 0 the clamped root), with the
+    /// tunable actuator parameters of `p`.
     pub fn new(mesh: &Mesh, (inner, outer): (usize, usize), p: &Parameters) -> Self {
         let mut load_shape = DVector::zeros(mesh.dof_count());
         if let Some(i) = mesh.rotation_dof(inner) {

@@ -8,8 +8,11 @@ use super::mesh::Mesh;
 /// The assembled beam: M δ̈ + C δ̇ + (K − θ̇²M + θ̇²K_G) δ = −θ̈ f + u, with C = αK + βM.
 #[derive(Clone, Debug)]
 pub struct Beam {
+    /// The mesh the matrices were assembled on.
     pub mesh: Mesh,
+    /// K over the free DOFs [N/m, N, N·m].
     pub stiffness: DMatrix<f64>,
+    /// The consistent mass matrix M over the free DOFs [kg, kg·m, kg·m²].
     pub mass: DMatrix<f64>,
     /// f = ∫ ρS x Nᵀ dx: the load of a unit hub acceleration (enters as −θ̈ f).
     pub rotation_load: DVector<f64>,
@@ -22,6 +25,8 @@ pub struct Beam {
 }
 
 impl Beam {
+    /// Assembles K, M, f and K_G over the free DOFs of `mesh` (the root clamped), with the
+    /// damping factors α [s] and β [1/s] of C = αK + βM.
     pub fn assemble(mesh: &Mesh, stiffness_damping: f64, mass_damping: f64) -> Beam {
         let n = mesh.dof_count();
         let mut k = DMatrix::zeros(n, n);
@@ -69,6 +74,7 @@ impl Beam {
         }
     }
 
+    /// Number of free DOFs.
     pub fn dof_count(&self) -> usize {
         self.mass.nrows()
     }

@@ -9,6 +9,9 @@ use super::mesh::Mesh;
 use super::modes::Modes;
 use super::params::{ParameterError, Parameters};
 
+/// The relative difference between f1 and the target at which the calibration stops.
+pub const CALIBRATION_TOLERANCE: f64 = 1e-14;
+
 /// First natural frequency [Hz] of the mesh these parameters define, at rest.
 pub fn first_frequency(p: &Parameters) -> Result<f64, ParameterError> {
     p.validate()?;
@@ -19,9 +22,12 @@ pub fn first_frequency(p: &Parameters) -> Result<f64, ParameterError> {
 
 /// The link area moment Iz [m⁴] for which the first frequency is `target_hz`.
 ///
-/// f1 is nearly ∝ √Iz (the clamp part is a thousand times stiffer), so the fixed-point update
-/// Iz ← Iz·(target/f1)² converges in a few iterations; it stops at 1e-10 relative (the eigen solver resolves f1 to about 1e-8 here, the
-/// clamp part being 10⁷ times stiffer than the link).
+/// f1 is nearly ∝ √Iz (the clamp part's EI is 10⁷ times the link's), so the fixed-point update
+/// Iz ← Iz·(target/f1)² converges fast: each iteration multiplies the relative error by about
+/// the clamp part's share of the first mode's flexibility. It stops once f1 is within
+/// [`CALIBRATION_TOLERANCE`] of the target, which the eigen analysis can resolve because it finds
+/// the low modes to machine precision whatever the clamp part's stiffness (docs/MODEL.md,
+/// section Eigen analysis), or after 60 iterations.
 pub fn link_area_moment_for(p: &Parameters, target_hz: f64) -> Result<f64, ParameterError> {
     if !(target_hz.is_finite() && target_hz > 0.0) {
         return Err(ParameterError::Invalid {
@@ -35,7 +41,7 @@ pub fn link_area_moment_for(p: &Parameters, target_hz: f64) -> Result<f64, Param
         let f1 = first_frequency(&q)?;
         let ratio = target_hz / f1;
         q.link.area_moment *= ratio * ratio;
-        if (ratio - 1.0).abs() < 1e-10 {
+        if (ratio - 1.0).abs() < CALIBRATION_TOLERANCE {
             break;
         }
     }

@@ -36,7 +36,7 @@ pub fn curvature(xi: f64, l: f64) -> Vector4<f64> {
     )
 }
 
-/// Element stiffness EI/l³ [12, 6l, −12, 6l; …] (SPEC.md).
+/// Element stiffness EI/l³ [12, 6l, −12, 6l; …] (docs/MODEL.md, section Finite elements).
 pub fn stiffness(ei: f64, l: f64) -> Matrix4<f64> {
     let l2 = l * l;
     Matrix4::new(
@@ -59,7 +59,7 @@ pub fn stiffness(ei: f64, l: f64) -> Matrix4<f64> {
     ) * (ei / (l2 * l))
 }
 
-/// Consistent mass ρSl/420 [156, 22l, 54, −13l; …] (SPEC.md).
+/// Consistent mass ρSl/420 [156, 22l, 54, −13l; …] (docs/MODEL.md, section Finite elements).
 pub fn mass(rho_s: f64, l: f64) -> Matrix4<f64> {
     let l2 = l * l;
     Matrix4::new(
@@ -114,7 +114,8 @@ pub fn geometric_stiffness(rho_s: f64, x_start: f64, l: f64, tension_end: f64) -
 mod tests {
     use super::*;
 
-    /// The closed-form matrices of SPEC.md against quadrature of the shape functions.
+    /// The closed-form matrices (docs/MODEL.md, section Finite elements) against quadrature of
+    /// the shape functions.
     #[test]
     fn closed_forms_match_quadrature_of_shape_functions() {
         let (l, ei, rho_s) = (0.07, 0.193, 0.05226);

@@ -12,9 +12,9 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::assembly::Beam;
-use super::link::LinkState;
 use super::modes::Modes;
 use super::propagator::Propagator;
+use super::state::LinkState;
 
 /// The excitation over one interval [0, h].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -23,8 +23,9 @@ pub struct Excitation {
     pub motor_acceleration: f64,
     /// dθ̈/dt over the interval [rad/s³].
     pub motor_acceleration_rate: f64,
-    /// Actuator moment at the start and end, varying linearly between [N·m].
+    /// Actuator moment at the interval's start [N·m], varying linearly to `moment_end`.
     pub moment_start: f64,
+    /// Actuator moment at the interval's end [N·m].
     pub moment_end: f64,
 }
 
@@ -38,6 +39,8 @@ const GAUSS_3: [(f64, f64); 3] = [
     (0.887_298_334_620_741_7, 5.0 / 18.0),
 ];
 
+/// The beam in modal coordinates and the per-mode exact updates (docs/MODEL.md, section
+/// Integrator).
 #[derive(Clone, Debug)]
 pub struct ModalIntegrator {
     shapes: DMatrix<f64>,
@@ -49,6 +52,7 @@ pub struct ModalIntegrator {
     moment_load: Vec<f64>,
     /// G = Φᵀ K_G Φ, when stiffening is on.
     coupling: Option<DMatrix<f64>>,
+    /// The longest substep while the hub speed changes [s].
     pub max_substep: f64,
     /// Propagators of the last (substep, mean θ̇²) used, and that key.
     props: Vec<Propagator>,
@@ -93,6 +97,7 @@ impl ModalIntegrator {
         }
     }
 
+    /// Number of modes (= free DOFs).
     pub fn mode_count(&self) -> usize {
         self.omega2.len()
     }

@@ -17,13 +17,15 @@ pub mod newmark;
 pub mod params;
 pub mod propagator;
 pub mod sensor;
+pub mod state;
 
 pub use actuator::PiezoPatch;
 pub use assembly::Beam;
 pub use integrator::{Excitation, ModalIntegrator};
-pub use link::{FlexibleLink, Inputs, LinkState, Outputs, StepError};
+pub use link::{FlexibleLink, Inputs, Outputs, StepError};
 pub use mesh::{Mesh, Segment};
 pub use modes::Modes;
 pub use newmark::NewmarkIntegrator;
 pub use params::{ParameterError, Parameters, Preset, Section};
 pub use sensor::StrainGauge;
+pub use state::LinkState;

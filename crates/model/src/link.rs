@@ -13,6 +13,7 @@ use super::params::{ParameterError, Parameters, ACTUATOR_NAMES, CLAMP_NAMES, LIN
 use nalgebra::DVector;
 
 use super::sensor::{curvature_row, deflection_row, StrainGauge};
+use super::state::LinkState;
 
 /// The inputs over one communication interval: values at its start and their rates of change
 /// (zero rates = held constant, as a master that does not interpolate provides them).
@@ -43,38 +44,48 @@ pub struct Outputs {
     pub actuator_moment: f64,
 }
 
-/// The model's complete dynamic state: motor kinematics and modal coordinates.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct LinkState {
-    pub motor_angle: f64,
-    pub motor_speed: f64,
-    /// Modal displacements q (δ = Φ q, Φ mass-normalised at rest).
-    pub q: Vec<f64>,
-    /// Modal velocities q̇.
-    pub q_dot: Vec<f64>,
-}
-
 /// Why a step was refused or failed.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum StepError {
+    /// The step size (carried) is not a positive number.
     #[error("step size h = {0} must be finite and > 0")]
     BadStepSize(f64),
+    /// An input is NaN or infinite.
     #[error("input {name} = {value} is not finite")]
-    NonFiniteInput { name: &'static str, value: f64 },
+    NonFiniteInput {
+        /// The input's name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The step produced a non-finite state.
     #[error("the state became non-finite at motor speed {motor_speed} rad/s (the model diverged)")]
-    NonFiniteState { motor_speed: f64 },
+    NonFiniteState {
+        /// θ̇ at the step's end [rad/s].
+        motor_speed: f64,
+    },
+    /// The tip left the range where the linear model means anything.
     #[error(
         "tip deflection {tip_deflection} m exceeds the link's length {bound} m: the linear \
          model is no longer valid (without geometric_stiffening a fast spin diverges)"
     )]
-    OutOfBounds { tip_deflection: f64, bound: f64 },
+    OutOfBounds {
+        /// The tip deflection reached [m].
+        tip_deflection: f64,
+        /// The link's length [m].
+        bound: f64,
+    },
+    /// The step would need more than [`MAX_SUBSTEPS`] substeps.
     #[error(
         "step size h = {h} s would take {substeps:e} substeps of at most {max_substep} s while \
          the hub speed changes; at most {MAX_SUBSTEPS} per step: split the step"
     )]
     TooLong {
+        /// The step size asked for [s].
         h: f64,
+        /// Substeps it would take.
         substeps: f64,
+        /// The longest substep [s].
         max_substep: f64,
     },
 }
@@ -87,8 +98,14 @@ pub const MAX_SUBSTEPS: usize = 1_000_000;
 /// A state that does not belong to this model.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum StateMismatch {
+    /// The state has the wrong number of modal coordinates.
     #[error("state has {got} modal coordinates, the model has {expected}")]
-    Size { expected: usize, got: usize },
+    Size {
+        /// The model's mode count.
+        expected: usize,
+        /// The state's length.
+        got: usize,
+    },
     /// Non-finite values, or outputs the model could never reach (see `check_state`).
     #[error("state is not one the model can be in: {0}")]
     Unsound(StepError),
@@ -150,14 +167,17 @@ impl FlexibleLink {
         })
     }
 
+    /// The parameters the model was built (or last retuned) with.
     pub fn parameters(&self) -> &Parameters {
         &self.params
     }
 
+    /// The assembled beam.
     pub fn beam(&self) -> &Beam {
         &self.beam
     }
 
+    /// The modal integrator (modes, shapes, projections).
     pub fn integrator(&self) -> &ModalIntegrator {
         &self.integrator
     }
@@ -199,6 +219,7 @@ impl FlexibleLink {
         self.natural_frequencies(self.params.initial_speed)
     }
 
+    /// The current state.
     pub fn state(&self) -> &LinkState {
         &self.state
     }

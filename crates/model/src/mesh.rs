@@ -5,15 +5,18 @@ use super::params::{ParameterError, Parameters, Preset, Section, PRESET_GAUGE_PO
 /// A uniform run of equal elements.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
+    /// Length of the run [m].
     pub length: f64,
     /// EI [N·m²].
     pub bending_stiffness: f64,
     /// ρS [kg/m].
     pub mass_per_length: f64,
+    /// How many equal elements the run is cut into (before refinement).
     pub elements: usize,
 }
 
 impl Segment {
+    /// A run of `length` with the properties of `section`, cut into `elements`.
     pub fn of(section: &Section, length: f64, elements: usize) -> Self {
         Segment {
             length,
@@ -27,9 +30,13 @@ impl Segment {
 /// One beam element.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Element {
+    /// Position of its inner node from the motor axis [m].
     pub x_start: f64,
+    /// Length [m].
     pub length: f64,
+    /// EI [N·m²].
     pub bending_stiffness: f64,
+    /// ρS [kg/m].
     pub mass_per_length: f64,
 }
 
@@ -122,7 +129,8 @@ impl Mesh {
         Ok(mesh)
     }
 
-    /// The paper's preset for these parameters (Model I or Model II, SPEC.md), refined.
+    /// The paper's preset for these parameters (Model I or Model II, docs/MODEL.md, section
+    /// Meshes), refined.
     pub fn from_parameters(p: &Parameters) -> Result<Mesh, ParameterError> {
         let clamp = Segment::of(&p.clamp, p.clamp.length, 1);
         match p.preset {
@@ -166,6 +174,7 @@ impl Mesh {
         }
     }
 
+    /// The elements from the root outwards.
     pub fn elements(&self) -> &[Element] {
         &self.elements
     }
@@ -177,6 +186,7 @@ impl Mesh {
             .collect()
     }
 
+    /// Position of the free end from the motor axis [m].
     pub fn length(&self) -> f64 {
         let last = self.elements.last().expect("a mesh has elements");
         last.x_start + last.length
@@ -196,6 +206,7 @@ impl Mesh {
         })
     }
 
+    /// The nodes (inner, outer) bounding the actuator, if the mesh has one.
     pub fn actuator_span(&self) -> Option<(usize, usize)> {
         self.actuator_nodes
     }

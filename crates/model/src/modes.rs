@@ -3,6 +3,7 @@
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use super::assembly::Beam;
+use super::mesh::Mesh;
 
 /// Modes, lowest first. `shapes` columns are mass-normalised: Φᵀ M Φ = I, Φᵀ K Φ = diag(ω²).
 #[derive(Clone, Debug)]
@@ -11,6 +12,7 @@ pub struct Modes {
     pub eigenvalues: DVector<f64>,
     /// f = √ω² / 2π [Hz], 0 for a divergent mode.
     pub frequencies_hz: Vec<f64>,
+    /// Φ: column i is mode i over the free DOFs.
     pub shapes: DMatrix<f64>,
 }
 
@@ -24,35 +26,45 @@ impl Modes {
     /// As [`Modes::solve`], or None when floating point cannot do it: matrices with
     /// non-finite entries, a mass matrix whose Cholesky factorisation fails, or an eigen
     /// problem that overflows (parameters that pass validation one by one, such as a link of
-    /// 1e-300 m, can make any of these). The QR iteration is bounded, so this never hangs.
+    /// 1e-300 m, can make any of these). The QR iterations are bounded, so this never hangs.
+    ///
+    /// Two symmetric eigen problems share the work (docs/MODEL.md, section Eigen analysis).
+    /// QR on A = L⁻¹ K L⁻ᵀ (M = L Lᵀ) finds each λ to an absolute error of about ε·λmax: the
+    /// high modes to full relative precision, the low ones not when a very stiff element sits
+    /// beside soft ones. When K is positive definite, QR on B = R⁻¹ M R⁻ᵀ (K = R Rᵀ), whose
+    /// eigenvalues are 1/λ, finds each 1/λ to about ε/λ₁: the low modes to full relative
+    /// precision of the computed B, which for fine meshes is itself limited (about 3e-9 with 112
+    /// elements). Each mode is taken from the problem that resolves it better; the two errors
+    /// are equal at λ = √(λ₁ λmax). [`Modes::at_rest`] and [`Modes::at_speed`] go further: they
+    /// replace the low modes' eigenvalues by Rayleigh quotients with element-wise energies.
     pub fn try_solve(stiffness: &DMatrix<f64>, mass: &DMatrix<f64>) -> Option<Modes> {
-        let finite = |m: &DMatrix<f64>| m.iter().all(|x| x.is_finite());
+        Modes::solve_split(stiffness, mass).map(|(modes, _)| modes)
+    }
+
+    /// As [`Modes::try_solve`], and how many of the lowest modes came from the inverse problem.
+    fn solve_split(stiffness: &DMatrix<f64>, mass: &DMatrix<f64>) -> Option<(Modes, usize)> {
         if !(finite(stiffness) && finite(mass)) {
             return None;
         }
-        let chol = mass.clone().cholesky()?;
-        let l = chol.l();
+        let mass_factor = mass.clone().cholesky()?.unpack();
         // A = L⁻¹ K L⁻ᵀ, symmetric; its eigenvectors y give φ = L⁻ᵀ y.
-        let y = l.solve_lower_triangular(stiffness)?;
-        let a = l.solve_lower_triangular(&y.transpose())?;
-        let a = (&a + a.transpose()) * 0.5;
-        if !finite(&a) {
-            return None;
+        let (mut eigenvalues, y) = ascending_eigen(congruence(&mass_factor, stiffness)?)?;
+        let mut shapes = mass_factor.tr_solve_lower_triangular(&y)?;
+        let mut low = 0;
+        if let Some((inverse_eigenvalues, z, stiffness_factor)) = inverse_problem(stiffness, mass) {
+            let n = eigenvalues.len();
+            let (lowest, highest) = (1.0 / inverse_eigenvalues[n - 1], eigenvalues[n - 1]);
+            let split = lowest.sqrt() * highest.sqrt();
+            low = (0..n).take_while(|&i| eigenvalues[i] <= split).count();
+            // B's eigenvalues ascend, so its last columns are the lowest modes.
+            let low_shapes =
+                stiffness_factor.tr_solve_lower_triangular(&z.columns(n - low, low))?;
+            for j in 0..low {
+                let mu = inverse_eigenvalues[n - 1 - j];
+                eigenvalues[j] = 1.0 / mu;
+                shapes.set_column(j, &(low_shapes.column(low - 1 - j) / mu.sqrt()));
+            }
         }
-        // nalgebra's SymmetricEigen::new is try_new(a, default epsilon, no iteration limit).
-        let n = a.nrows();
-        let eig = SymmetricEigen::try_new(a, f64::EPSILON, 1000 * n.max(1))?;
-        let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
-        order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
-        let n = order.len();
-        let eigenvalues = DVector::from_iterator(n, order.iter().map(|&i| eig.eigenvalues[i]));
-        let y = DMatrix::from_columns(
-            &order
-                .iter()
-                .map(|&i| eig.eigenvectors.column(i).into_owned())
-                .collect::<Vec<_>>(),
-        );
-        let mut shapes = l.transpose().solve_upper_triangular(&y)?;
         if !(finite(&shapes) && eigenvalues.iter().all(|x| x.is_finite())) {
             return None;
         }
@@ -63,23 +75,51 @@ impl Modes {
                 col.neg_mut();
             }
         }
-        let frequencies_hz = eigenvalues
-            .iter()
-            .map(|&l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
-            .collect();
-        Some(Modes {
+        let frequencies_hz = eigenvalues.iter().map(|&l| frequency_hz(l)).collect();
+        let modes = Modes {
             eigenvalues,
             frequencies_hz,
             shapes,
-        })
+        };
+        Some((modes, low))
     }
 
+    /// Solves the beam's problem with stiffness `stiffness` (K at rest, or at a hub speed), then
+    /// replaces the eigenvalues of the inverse problem's modes by their Rayleigh quotients,
+    /// with the elastic energy summed element by element ([`elastic_energy`]).
+    fn solve_beam(
+        beam: &Beam,
+        stiffness: &DMatrix<f64>,
+        motor_speed: f64,
+        stiffening: bool,
+    ) -> Option<Modes> {
+        let (mut modes, low) = Modes::solve_split(stiffness, &beam.mass)?;
+        let speed2 = motor_speed * motor_speed;
+        for j in 0..low {
+            let phi = modes.shapes.column(j);
+            let mass = banded_form(&beam.mass, phi.as_slice());
+            let mut energy = elastic_energy(&beam.mesh, phi.as_slice()) - speed2 * mass;
+            if stiffening {
+                energy += speed2 * banded_form(&beam.geometric_stiffness, phi.as_slice());
+            }
+            let lambda = energy / mass;
+            if !lambda.is_finite() {
+                return None;
+            }
+            modes.eigenvalues[j] = lambda;
+            modes.frequencies_hz[j] = frequency_hz(lambda);
+        }
+        Some(modes)
+    }
+
+    /// Modes of the beam at rest (K φ = λ M φ); panics where [`Modes::try_at_rest`] is None.
     pub fn at_rest(beam: &Beam) -> Modes {
-        Modes::solve(&beam.stiffness, &beam.mass)
+        Modes::try_at_rest(beam).expect("finite matrices with a positive definite mass matrix")
     }
 
+    /// Modes of the beam at rest, or None as for [`Modes::try_solve`].
     pub fn try_at_rest(beam: &Beam) -> Option<Modes> {
-        Modes::try_solve(&beam.stiffness, &beam.mass)
+        Modes::solve_beam(beam, &beam.stiffness, 0.0, false)
     }
 
     /// Modes about a steady hub speed θ̇: stiffness K − θ̇²M (+ θ̇²K_G with stiffening).
@@ -88,14 +128,125 @@ impl Modes {
             .expect("finite matrices with a positive definite mass matrix")
     }
 
+    /// As [`Modes::at_speed`], or None as for [`Modes::try_solve`].
     pub fn try_at_speed(beam: &Beam, motor_speed: f64, stiffening: bool) -> Option<Modes> {
-        Modes::try_solve(
-            &beam.stiffness_at_speed(motor_speed, stiffening),
-            &beam.mass,
-        )
+        let stiffness = beam.stiffness_at_speed(motor_speed, stiffening);
+        Modes::solve_beam(beam, &stiffness, motor_speed, stiffening)
     }
 
+    /// Number of modes.
     pub fn count(&self) -> usize {
         self.eigenvalues.len()
+    }
+}
+
+/// f = √λ / 2π [Hz], 0 for a divergent mode (λ < 0).
+fn frequency_hz(lambda: f64) -> f64 {
+    lambda.max(0.0).sqrt() / (2.0 * std::f64::consts::PI)
+}
+
+/// φᵀ K φ of the beam at rest, summed element by element as EI·l·(m² + d²/3) with m and d the
+/// mean and half the difference of the element's end curvatures. Every term is non-negative, so
+/// the sum has a small relative error; the assembled K would instead cancel entries as large as
+/// the stiffest element's EI/l³ against each other.
+pub fn elastic_energy(mesh: &Mesh, phi: &[f64]) -> f64 {
+    mesh.elements()
+        .iter()
+        .enumerate()
+        .map(|(e, el)| {
+            let [v1, p1, v2, p2] = mesh.element_dofs(e).map(|d| d.map_or(0.0, |i| phi[i]));
+            let l = el.length;
+            let mean = (p2 - p1) / l;
+            let half_difference = 3.0 * ((p1 + p2) - 2.0 * (v2 - v1) / l) / l;
+            el.bending_stiffness * l * (mean * mean + half_difference * half_difference / 3.0)
+        })
+        .sum()
+}
+
+/// xᵀ A x for a matrix with bandwidth 3, the beam's (two DOFs per node, elements joining
+/// neighbouring nodes): O(n) instead of O(n²).
+fn banded_form(a: &DMatrix<f64>, x: &[f64]) -> f64 {
+    let n = x.len();
+    (0..n)
+        .map(|i| {
+            let row: f64 = (i.saturating_sub(3)..(i + 4).min(n))
+                .map(|j| a[(i, j)] * x[j])
+                .sum();
+            row * x[i]
+        })
+        .sum()
+}
+
+fn finite(m: &DMatrix<f64>) -> bool {
+    m.iter().all(|x| x.is_finite())
+}
+
+/// F⁻¹ X F⁻ᵀ for lower triangular F and symmetric X, symmetrised against rounding; None when it
+/// overflows.
+fn congruence(factor: &DMatrix<f64>, x: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let y = factor.solve_lower_triangular(x)?;
+    let a = factor.solve_lower_triangular(&y.transpose())?;
+    let a = (&a + a.transpose()) * 0.5;
+    finite(&a).then_some(a)
+}
+
+/// Eigenvalues of a symmetric matrix in ascending order, with their eigenvectors as columns.
+fn ascending_eigen(a: DMatrix<f64>) -> Option<(DVector<f64>, DMatrix<f64>)> {
+    // nalgebra's SymmetricEigen::new is try_new(a, default epsilon, no iteration limit).
+    let n = a.nrows();
+    let eig = SymmetricEigen::try_new(a, f64::EPSILON, 1000 * n.max(1))?;
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+    let values = DVector::from_iterator(n, order.iter().map(|&i| eig.eigenvalues[i]));
+    let vectors = eig.eigenvectors.select_columns(&order);
+    Some((values, vectors))
+}
+
+/// The eigenvalues 1/λ (ascending) and eigenvectors z of B = R⁻¹ M R⁻ᵀ, and R (K = R Rᵀ);
+/// None when K is not positive definite (a hub speed beyond divergence) or B overflows.
+fn inverse_problem(
+    stiffness: &DMatrix<f64>,
+    mass: &DMatrix<f64>,
+) -> Option<(DVector<f64>, DMatrix<f64>, DMatrix<f64>)> {
+    let factor = stiffness.clone().cholesky()?.unpack();
+    let (values, vectors) = ascending_eigen(congruence(&factor, mass)?)?;
+    (values[values.len() - 1] > 0.0).then_some((values, vectors, factor))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::Segment;
+
+    /// The element-wise energy and the banded form against plain products with the assembled
+    /// matrices, on a vector with every DOF non-zero and a mesh of unequal elements.
+    #[test]
+    fn element_energy_and_banded_form_match_the_assembled_matrices() {
+        let segments = [
+            Segment {
+                length: 0.04,
+                bending_stiffness: 50.0,
+                mass_per_length: 0.8,
+                elements: 2,
+            },
+            Segment {
+                length: 0.35,
+                bending_stiffness: 0.2,
+                mass_per_length: 0.05,
+                elements: 5,
+            },
+        ];
+        let beam = Beam::assemble(&Mesh::build(&segments, None, 1).unwrap(), 0.0, 0.0);
+        let n = beam.dof_count();
+        let x = DVector::from_fn(n, |i, _| {
+            ((i * 7 % 5) as f64 - 1.7) * (1.0 + 0.1 * i as f64)
+        });
+        let full = |a: &DMatrix<f64>| (x.transpose() * a * &x)[0];
+        let k = full(&beam.stiffness);
+        assert!((elastic_energy(&beam.mesh, x.as_slice()) - k).abs() < 1e-12 * k.abs());
+        for a in [&beam.mass, &beam.geometric_stiffness, &beam.stiffness] {
+            let want = full(a);
+            assert!((banded_form(a, x.as_slice()) - want).abs() < 1e-12 * want.abs());
+        }
     }
 }

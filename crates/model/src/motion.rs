@@ -6,7 +6,9 @@ use std::f64::consts::PI;
 /// θ̇ and θ̈ are zero at both ends, so the move itself excites no jump.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CycloidalMove {
+    /// Angle Θ turned [rad].
     pub angle: f64,
+    /// Duration T [s].
     pub duration: f64,
 }
 
@@ -38,11 +40,14 @@ impl CycloidalMove {
 /// then Ωs; so θ̈(t) = (Ωs/T)(1 − cos(2πt/T)).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SpinUp {
+    /// Ωs [rad/s].
     pub final_speed: f64,
+    /// T [s].
     pub duration: f64,
 }
 
 impl SpinUp {
+    /// θ̈(t) = (Ωs/T)(1 − cos(2πt/T)) for 0 ≤ t < T, else 0.
     pub fn acceleration(&self, t: f64) -> f64 {
         if (0.0..self.duration).contains(&t) {
             self.final_speed / self.duration * (1.0 - (2.0 * PI * t / self.duration).cos())

@@ -6,19 +6,26 @@ use nalgebra::{DMatrix, DVector};
 use super::assembly::Beam;
 use super::integrator::Excitation;
 
+/// The full-order nodal equations and their state, advanced by [`NewmarkIntegrator::step`].
 #[derive(Clone, Debug)]
 pub struct NewmarkIntegrator {
     beam: Beam,
     damping: DMatrix<f64>,
     moment_shape: DVector<f64>,
     stiffening: bool,
+    /// θ [rad].
     pub motor_angle: f64,
+    /// θ̇ [rad/s].
     pub motor_speed: f64,
+    /// δ: nodal displacements over the free DOFs.
     pub displacement: DVector<f64>,
+    /// δ̇.
     pub velocity: DVector<f64>,
 }
 
 impl NewmarkIntegrator {
+    /// At rest (δ = δ̇ = 0, θ = 0) with hub speed `motor_speed`; `moment_shape` is the actuator's
+    /// unit moment pair, if there is one.
     pub fn new(
         beam: &Beam,
         stiffening: bool,

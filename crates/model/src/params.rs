@@ -1,4 +1,5 @@
-//! The model's parameters, their defaults (Table I of the paper, SPEC.md) and their validation.
+//! The model's parameters, their defaults (Table I of the paper, docs/MODEL.md, section
+//! Parameters (Table I)) and their validation.
 //!
 //! Parameter names in errors are the FMU's variable names, so a master's log points at the
 //! variable the user set.
@@ -47,6 +48,7 @@ impl Section {
 /// FMU names of a section's (length, E, S, Iz, ρ).
 pub type SectionNames = [&'static str; 5];
 
+/// FMU names of the link's section.
 pub const LINK_NAMES: SectionNames = [
     "link_length",
     "link_youngs_modulus",
@@ -54,6 +56,7 @@ pub const LINK_NAMES: SectionNames = [
     "link_area_moment",
     "link_density",
 ];
+/// FMU names of the clamp part's section.
 pub const CLAMP_NAMES: SectionNames = [
     "clamp_length",
     "clamp_youngs_modulus",
@@ -61,6 +64,7 @@ pub const CLAMP_NAMES: SectionNames = [
     "clamp_area_moment",
     "clamp_density",
 ];
+/// FMU names of the actuator's section.
 pub const ACTUATOR_NAMES: SectionNames = [
     "actuator_length",
     "actuator_youngs_modulus",
@@ -81,10 +85,13 @@ pub enum Preset {
 /// Everything that defines one run of the model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Parameters {
+    /// Which of the paper's meshes (docs/MODEL.md, section Meshes).
     pub preset: Preset,
     /// Every element of the preset is split into this many equal elements.
     pub mesh_refinement: usize,
+    /// The link (the flexible aluminium beam).
     pub link: Section,
+    /// The clamp part between the motor shaft and the link.
     pub clamp: Section,
     /// The actuator's own section; in Model II it adds to the link's over the actuator span.
     pub actuator: Section,
@@ -100,9 +107,11 @@ pub struct Parameters {
     pub gauge_position: f64,
     /// Driver limits [V]: the applied voltage is clamped to [voltage_min, voltage_max].
     pub voltage_min: f64,
+    /// Upper driver limit [V].
     pub voltage_max: f64,
-    /// Initial motor angle θ(0) [rad] and speed θ̇(0) [rad/s].
+    /// Initial motor angle θ(0) [rad].
     pub initial_angle: f64,
+    /// Initial motor speed θ̇(0) [rad/s].
     pub initial_speed: f64,
     /// Adds the centrifugal (geometric) stiffening θ̇²K_G, which the paper's model leaves out.
     pub geometric_stiffening: bool,
@@ -173,14 +182,22 @@ impl Default for Parameters {
 /// A parameter the model cannot run with, named as the FMU names it.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum ParameterError {
+    /// A value the model cannot run with.
     #[error("{name} = {value}: {reason}")]
     Invalid {
+        /// The parameter's FMU name.
         name: &'static str,
+        /// The value refused.
         value: f64,
+        /// Why, as the rest of a sentence.
         reason: &'static str,
     },
+    /// A structural parameter changed after the model was built.
     #[error("{name} cannot be changed after initialisation (structural parameter)")]
-    NotTunable { name: &'static str },
+    NotTunable {
+        /// The parameter's FMU name.
+        name: &'static str,
+    },
 }
 
 fn invalid(name: &'static str, value: f64, reason: &'static str) -> ParameterError {

@@ -9,15 +9,22 @@
 /// The coefficients of one mode's exact update over one interval.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Propagator {
+    /// The mode's stiffness k.
     pub k: f64,
+    /// u(h): the response to a unit initial displacement.
     pub u: f64,
+    /// w(h): the impulse response.
     pub w: f64,
+    /// w′(h).
     pub w_dot: f64,
+    /// W₁(h) = ∫₀ʰ w.
     pub w1: f64,
+    /// W₂(h) = ∫₀ʰ W₁.
     pub w2: f64,
 }
 
 impl Propagator {
+    /// The update over h of the mode with stiffness k and damping coefficient c.
     pub fn new(k: f64, c: f64, h: f64) -> Propagator {
         let (w, w_dot, w1, w2) = if k.abs() * h * h + c * h <= 1.0 {
             series(k, c, h)

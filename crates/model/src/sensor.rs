@@ -30,12 +30,15 @@ fn scatter(mesh: &Mesh, e: usize, local: &nalgebra::Vector4<f64>) -> DVector<f64
 /// The strain gauge: ε = −(h/2)·v″(x_s) on the gauge side of the link.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StrainGauge {
+    /// x_s from the motor axis [m].
     pub position: f64,
+    /// Link thickness h [m].
     pub thickness: f64,
     curvature: DVector<f64>,
 }
 
 impl StrainGauge {
+    /// The gauge at `position` on `mesh` on a link of `thickness`.
     pub fn new(mesh: &Mesh, position: f64, thickness: f64) -> Self {
         StrainGauge {
             position,
@@ -49,6 +52,7 @@ impl StrainGauge {
         &self.curvature * (-0.5 * self.thickness)
     }
 
+    /// ε for the nodal displacements δ.
     pub fn strain(&self, displacements: &DVector<f64>) -> f64 {
         self.strain_row().dot(displacements)
     }
