@@ -1,9 +1,23 @@
 //! Speed of the beam model: one communication step, steady and during a move, on Model II
-//! (22 elements) and refined ×10 (220 elements), and the cost of building the model.
-//! `cargo bench --bench model` prints the medians.
+//! (22 elements) and refined ×10 (220 elements); a whole 90° move; the 30 s scenario (a fast
+//! move, then free vibration with the actuator driven from the gauge); and the cost of
+//! building the model. `cargo bench --bench model` prints the medians.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion};
+use flexible_link_piezo::model::motion::CycloidalMove;
 use flexible_link_piezo::model::{FlexibleLink, Inputs, LinkState, Parameters};
+use std::f64::consts::FRAC_PI_2;
+
+/// The communication step of the run cases [s].
+const STEP: f64 = 1e-3;
+/// 90° in 0.3 s: 300 steps of 1 ms, every one of them accelerating.
+const MOVE: CycloidalMove = CycloidalMove {
+    angle: FRAC_PI_2,
+    duration: 0.3,
+};
+/// Gauge-to-voltage gain of the 30 s scenario's stand-in controller [V per unit strain]; the
+/// driver's ±150 V limit keeps the loop bounded whatever its sign does.
+const FEEDBACK_GAIN: f64 = -1e6;
 
 fn model(refinement: usize) -> FlexibleLink {
     let p = Parameters {
@@ -58,6 +72,45 @@ fn steps(c: &mut Criterion) {
     }
 }
 
+/// Runs `steps` steps of 1 ms from rest: the move's θ̈ held over each step, the actuator
+/// driven from the gauge strain at the step's start. Returns the last strain.
+fn run(link: &mut FlexibleLink, steps: usize) -> f64 {
+    let mut strain = 0.0;
+    for k in 0..steps {
+        let inputs = Inputs {
+            motor_acceleration: MOVE.acceleration(k as f64 * STEP),
+            actuator_voltage: FEEDBACK_GAIN * strain,
+            ..Inputs::default()
+        };
+        link.advance(STEP, &inputs).unwrap();
+        strain = link.outputs(inputs.actuator_voltage).strain;
+    }
+    strain
+}
+
+fn runs(c: &mut Criterion) {
+    let fresh = FlexibleLink::new(&Parameters::model_ii()).unwrap();
+    let mut group = c.benchmark_group("run");
+    group.sample_size(10);
+    // Each iteration starts from a freshly built model at rest (the clone is not timed), so
+    // whatever the integrator prepares on its first accelerating step is counted.
+    group.bench_function("90° move, 300 steps of 1 ms, 22 elements", |b| {
+        b.iter_batched(
+            || fresh.clone(),
+            |mut link| run(&mut link, 300),
+            BatchSize::LargeInput,
+        )
+    });
+    group.bench_function("30 s scenario, 30000 steps of 1 ms, 22 elements", |b| {
+        b.iter_batched(
+            || fresh.clone(),
+            |mut link| run(&mut link, 30_000),
+            BatchSize::LargeInput,
+        )
+    });
+    group.finish();
+}
+
 fn build(c: &mut Criterion) {
     let p = Parameters::model_ii();
     c.bench_function("build Model II (assembly + modes)", |b| {
@@ -65,5 +118,5 @@ fn build(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, steps, build);
+criterion_group!(benches, steps, runs, build);
 criterion_main!(benches);

@@ -6,6 +6,10 @@
 //! with θ̈ and the actuator moment varying at most linearly, the update is exact when θ̇ is
 //! constant. While θ̇ changes, the interval is cut into substeps of at most `max_substep`, each
 //! with θ̇² frozen at its mean over the substep (a second-order, unconditionally stable scheme).
+//! A substep's propagators differ from the resting beam's only by the stiffness shift
+//! δ = −θ̇² (+ θ̇²G), tiny against 1/h² (|δ|h² ≈ 1e-5 at 12 rad/s and 0.25 ms), so they come from
+//! per-mode quartic fits in δ ([`PropagatorFit`], built once per substep length) instead of
+//! fresh exponentials, sines and cosines.
 //! Geometric stiffening adds θ̇² G, G = Φᵀ K_G Φ: its diagonal enters the exact update, its
 //! off-diagonal coupling is carried as a forcing, predicted and corrected once per substep.
 
@@ -14,7 +18,7 @@ use nalgebra::{DMatrix, DVector};
 use super::assembly::Beam;
 use super::link::LinkState;
 use super::modes::Modes;
-use super::propagator::Propagator;
+use super::propagator::{Propagator, PropagatorFit};
 
 /// The excitation over one interval [0, h].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -23,8 +27,9 @@ pub struct Excitation {
     pub motor_acceleration: f64,
     /// dθ̈/dt over the interval [rad/s³].
     pub motor_acceleration_rate: f64,
-    /// Actuator moment at the start and end, varying linearly between [N·m].
+    /// Actuator moment at the start, varying linearly to `moment_end` [N·m].
     pub moment_start: f64,
+    /// Actuator moment at the end [N·m].
     pub moment_end: f64,
 }
 
@@ -38,6 +43,7 @@ const GAUSS_3: [(f64, f64); 3] = [
     (0.887_298_334_620_741_7, 5.0 / 18.0),
 ];
 
+/// The beam's modes, their loads and the propagators of the last step (see the module docs).
 #[derive(Clone, Debug)]
 pub struct ModalIntegrator {
     shapes: DMatrix<f64>,
@@ -49,10 +55,15 @@ pub struct ModalIntegrator {
     moment_load: Vec<f64>,
     /// G = Φᵀ K_G Φ, when stiffening is on.
     coupling: Option<DMatrix<f64>>,
+    /// G's diagonal (zeros without stiffening): mode i's stiffness is ω² + θ̇²(Gᵢᵢ − 1).
+    coupling_diagonal: Vec<f64>,
+    /// The longest substep while the hub speed changes [s].
     pub max_substep: f64,
     /// Propagators of the last (substep, mean θ̇²) used, and that key.
     props: Vec<Propagator>,
     props_key: Option<(u64, u64)>,
+    /// Per mode, the propagators' fit in the stiffness shift over one substep length.
+    fits: Vec<PropagatorFit>,
     /// Scratch for the modal forcing g₀ + g₁τ, so a step allocates nothing.
     g0: Vec<f64>,
     g1: Vec<f64>,
@@ -78,21 +89,29 @@ impl ModalIntegrator {
             Some(b) => project(b),
             None => vec![0.0; n],
         };
+        let coupling = stiffening.then(|| phi.transpose() * &beam.geometric_stiffness * &phi);
+        let coupling_diagonal = match &coupling {
+            Some(g) => g.diagonal().iter().copied().collect(),
+            None => vec![0.0; n],
+        };
         ModalIntegrator {
             rotation_load: project(&beam.rotation_load),
             moment_load,
-            coupling: stiffening.then(|| phi.transpose() * &beam.geometric_stiffness * &phi),
+            coupling,
+            coupling_diagonal,
             shapes: phi,
             omega2,
             damping,
             max_substep: MAX_SUBSTEP,
             props: Vec::new(),
             props_key: None,
+            fits: Vec::new(),
             g0: vec![0.0; n],
             g1: vec![0.0; n],
         }
     }
 
+    /// How many modes (= free DOFs) the beam has.
     pub fn mode_count(&self) -> usize {
         self.omega2.len()
     }
@@ -123,11 +142,32 @@ impl ModalIntegrator {
         }
         self.props.clear();
         for i in 0..self.omega2.len() {
-            let g = self.coupling.as_ref().map_or(0.0, |g| g[(i, i)]);
-            let k = self.omega2[i] + mean_speed2 * (g - 1.0);
+            let k = self.omega2[i] + mean_speed2 * (self.coupling_diagonal[i] - 1.0);
             self.props.push(Propagator::new(k, self.damping[i], h));
         }
         self.props_key = Some(key);
+    }
+
+    /// Makes `self.props` the propagators for (substep, mean θ̇²) from the fits for that
+    /// substep, fitting anew only when the substep length changes. The result depends on
+    /// (h, mean θ̇²) alone, not on what was cached before.
+    fn shift(&mut self, h: f64, mean_speed2: f64) {
+        let n = self.omega2.len();
+        if self.fits.len() != n
+            || self.fits.first().map(|f| f.interval().to_bits()) != Some(h.to_bits())
+        {
+            self.fits = (0..n)
+                .map(|i| PropagatorFit::new(self.omega2[i], self.damping[i], h))
+                .collect();
+        }
+        self.props.clear();
+        self.props.extend(
+            self.fits
+                .iter()
+                .zip(&self.coupling_diagonal)
+                .map(|(fit, g)| fit.at(mean_speed2 * (g - 1.0))),
+        );
+        self.props_key = None;
     }
 
     /// How many substeps [`ModalIntegrator::advance`] takes for this step (as f64, so an
@@ -169,7 +209,11 @@ impl ModalIntegrator {
                 self.g0[i] = -accel * f + moment * b;
                 self.g1[i] = -a1 * f + moment_rate * b;
             }
-            self.refresh(hs, mean_speed2);
+            if varying {
+                self.shift(hs, mean_speed2);
+            } else {
+                self.refresh(hs, mean_speed2);
+            }
             match &self.coupling {
                 Some(g) if mean_speed2 != 0.0 => self.coupled_substep(g, state, hs, mean_speed2),
                 _ => {

@@ -9,15 +9,22 @@
 /// The coefficients of one mode's exact update over one interval.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Propagator {
+    /// The stiffness k the coefficients are for.
     pub k: f64,
+    /// u(h): response to a unit initial displacement.
     pub u: f64,
+    /// w(h): impulse response (w(0) = 0, w′(0) = 1).
     pub w: f64,
+    /// w′(h).
     pub w_dot: f64,
+    /// W₁ = ∫₀ʰ w.
     pub w1: f64,
+    /// W₂ = ∫₀ʰ W₁.
     pub w2: f64,
 }
 
 impl Propagator {
+    /// The exact coefficients for stiffness k, damping c over h.
     pub fn new(k: f64, c: f64, h: f64) -> Propagator {
         let (w, w_dot, w1, w2) = if k.abs() * h * h + c * h <= 1.0 {
             series(k, c, h)
@@ -41,6 +48,137 @@ impl Propagator {
             self.u * q + self.w * v + self.w1 * g0 + self.w2 * g1,
             -self.k * self.w * q + self.w_dot * v + self.w * g0 + self.w1 * g1,
         )
+    }
+}
+
+/// Spacing η of the fit's nodes in Δ = δh², the stiffness shift made dimensionless by the
+/// interval. Each coefficient is an entire function of Δ that varies on a scale of order one:
+/// in the series regime Δ is the change of kh² itself; otherwise a shift δ moves the roots of
+/// s² + cs + k by δ/(2√|c²/4 − k|), which over h is Δ/(2√|c²/4 − k| h), small unless the mode
+/// is near critical damping. A quartic through the nodes 0, ±η, ±2η is then within ≈ η⁵ of the
+/// coefficient for |Δ| ≤ η, and rounding in the node values adds at most ≈ 1e-16 · |Δ|/η.
+const FIT_NODE_SPACING: f64 = 1e-3;
+
+/// [`Propagator`]s of one mode for stiffness k₀ + δ over one interval h, for shifts δ the
+/// caller names one interval at a time: a quartic in Δ = δh² through exact propagators, a few
+/// multiply-adds instead of an exponential, sine and cosine per mode and interval.
+///
+/// It is exact (a fresh [`Propagator::new`]) for |Δ| > η, and for a mode whose formula changes
+/// between the nodes (near critical damping, near k = 0, at a switch of series and closed form),
+/// where the fit could pick up the formulas' disagreement. Which way a shift takes depends on
+/// (k₀, c, h, δ) alone, so identical calls give identical results.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PropagatorFit {
+    k0: f64,
+    c: f64,
+    h: f64,
+    /// Per coefficient (u, w, ẇ, W₁, W₂), the quartic's coefficients in Δ/η, constant first;
+    /// `None` when the mode is always computed exactly.
+    quartics: Option<[[f64; 5]; 5]>,
+}
+
+impl PropagatorFit {
+    /// Fits the mode q̈ + c q̇ + (k₀ + δ) q = g over h (five exact propagators).
+    pub fn new(k0: f64, c: f64, h: f64) -> PropagatorFit {
+        let step = FIT_NODE_SPACING / (h * h);
+        let base = regime(k0, c, h);
+        let nodes: Vec<[f64; 5]> = (-2..=2)
+            .map(|j| {
+                let k = k0 + f64::from(j) * step;
+                let p = Propagator::new(k, c, h);
+                let ok = regime(k, c, h) == base && step.is_finite();
+                let values = [p.u, p.w, p.w_dot, p.w1, p.w2];
+                (ok && values.iter().all(|v| v.is_finite())).then_some(values)
+            })
+            .collect::<Option<_>>()
+            .unwrap_or_default();
+        let quartics = (nodes.len() == 5).then(|| {
+            let mut q = [[0.0; 5]; 5];
+            for (i, quartic) in q.iter_mut().enumerate() {
+                let f = |j: usize| nodes[j][i];
+                let (odd1, odd2) = (f(3) - f(1), f(4) - f(0));
+                let (even1, even2) = (f(3) + f(1), f(4) + f(0));
+                // The interpolating quartic's Taylor coefficients from the central
+                // differences of f(−2η), …, f(2η).
+                *quartic = [
+                    f(2),
+                    (8.0 * odd1 - odd2) / 12.0,
+                    (16.0 * even1 - even2 - 30.0 * f(2)) / 24.0,
+                    (odd2 - 2.0 * odd1) / 12.0,
+                    (even2 - 4.0 * even1 + 6.0 * f(2)) / 24.0,
+                ];
+            }
+            q
+        });
+        PropagatorFit { k0, c, h, quartics }
+    }
+
+    /// The interval h the fit is for.
+    pub fn interval(&self) -> f64 {
+        self.h
+    }
+
+    /// Whether shifts δ with |δ|h² ≤ η come from the fit (false: always exact).
+    pub fn is_fitted(&self) -> bool {
+        self.quartics.is_some()
+    }
+
+    /// The propagator for stiffness k₀ + δ.
+    #[inline]
+    pub fn at(&self, delta: f64) -> Propagator {
+        let k = self.k0 + delta;
+        let x = delta * self.h * self.h / FIT_NODE_SPACING;
+        match &self.quartics {
+            Some(q) if x.abs() <= 1.0 => {
+                let eval = |a: &[f64; 5]| a[0] + x * (a[1] + x * (a[2] + x * (a[3] + x * a[4])));
+                Propagator {
+                    k,
+                    u: eval(&q[0]),
+                    w: eval(&q[1]),
+                    w_dot: eval(&q[2]),
+                    w1: eval(&q[3]),
+                    w2: eval(&q[4]),
+                }
+            }
+            _ => Propagator::new(k, self.c, self.h),
+        }
+    }
+}
+
+/// Which formula [`Propagator::new`] takes for (k, c, h). Two stiffnesses in one regime are
+/// computed by one formula, smooth in k; across regimes the formulas agree only to rounding
+/// of their own (≈ 1e-13), which a fit through both would amplify.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Regime {
+    Series,
+    Underdamped,
+    /// Real roots, |k|h² ≥ 1e-3: apart (rh > 20) or by sinh/cosh.
+    RealRoots {
+        apart: bool,
+        k_positive: bool,
+    },
+    /// Real roots, |k|h² < 1e-3, by divided differences.
+    SmallStiffness {
+        k_positive: bool,
+    },
+}
+
+fn regime(k: f64, c: f64, h: f64) -> Regime {
+    if k.abs() * h * h + c * h <= 1.0 {
+        return Regime::Series;
+    }
+    let d = 0.25 * c * c - k;
+    if d < 0.0 {
+        return Regime::Underdamped;
+    }
+    let k_positive = k >= 0.0;
+    if k.abs() * h * h >= 1e-3 {
+        Regime::RealRoots {
+            apart: d.sqrt() * h > 20.0,
+            k_positive,
+        }
+    } else {
+        Regime::SmallStiffness { k_positive }
     }
 }
 
@@ -198,6 +336,65 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The fit against fresh exact propagators, over shifts across its reach (and beyond, where
+    /// it must be exact), for every regime, at the substep and at coarser and finer intervals.
+    #[test]
+    fn fit_matches_exact_propagators_across_its_reach() {
+        let cases = [
+            (0.0, 0.0),
+            (3.65e3, 0.9),
+            (1.4e5, 35.0),
+            (4.2e6, 1.05e3),
+            (1.14e7, 2.86e3),
+            (5.0e7, 1.24e4),
+            (8.9e7, 2.2e4),
+            (6.4e7, 1.6e4),
+            (6.4e7, 1.6001e4),
+            (6.4e7, 1.61e4),
+            (1.0e9, 2.5e5),
+            (2.8e11, 7.0e7),
+            (9.0e14, 2.25e11),
+            (-50.0, 1e-3),
+            (-4.0e6, 10.0),
+            (1e-6, 5.0e3),
+            (2.0e5, 2.0e3),
+            (1.6e7, 0.0),
+        ];
+        let mut fitted = 0;
+        for h in [1e-5, 1e-4, 2.5e-4, 1e-3] {
+            for (k0, c) in cases {
+                let fit = PropagatorFit::new(k0, c, h);
+                fitted += usize::from(fit.is_fitted());
+                for j in -40..=40 {
+                    let delta = f64::from(j) * 0.03 * FIT_NODE_SPACING / (h * h);
+                    let got = fit.at(delta);
+                    let want = Propagator::new(k0 + delta, c, h);
+                    assert_eq!(got.k, want.k);
+                    // Each coefficient against the scale of its column of the update.
+                    let scale_q = want.u.abs().max(1.0);
+                    for (name, g, w, scale) in [
+                        ("u", got.u, want.u, scale_q),
+                        ("w", got.w, want.w, h * scale_q),
+                        ("w'", got.w_dot, want.w_dot, scale_q),
+                        ("W1", got.w1, want.w1, h * h * scale_q),
+                        ("W2", got.w2, want.w2, h * h * h * scale_q),
+                    ] {
+                        // 2e-13: where W₂ = (h − w − cW₁)/k cancels (kh² ≈ 0.1 with ch ≈ 2),
+                        // the exact values themselves scatter by ≈ 1e-13 from one k to the next;
+                        // elsewhere the two agree to a few 1e-16.
+                        assert!(
+                            (g - w).abs() <= 2e-13 * scale,
+                            "k0={k0} c={c} h={h} δh²={:e}: {name} = {g}, exact {w}",
+                            delta * h * h
+                        );
+                    }
+                }
+            }
+        }
+        // Most cases are fitted, so the comparison above tests the fit, not the fallback.
+        assert!(fitted > 3 * cases.len(), "{fitted} fitted");
     }
 
     /// Undamped: the update is a rotation in (√k q, q̇), so the energy is kept.
