@@ -1,7 +1,8 @@
 //! Turns `modelDescription.xml`, the one description of the plant FMU's interface, into
 //! `$OUT_DIR/model_description.rs` (the GUID, the value-reference constants and the variable
-//! table) through the project's one description reader, `crates/description`. The FMI layer
-//! names variables only through these, so the XML and the code cannot drift apart.
+//! table) through the project's one description reader, `crates/description`. The glue and
+//! the plant name variables only through these, and `cargo fmu` names the packed binary after
+//! the generated `MODEL_IDENTIFIER`, so the XML and the code cannot drift apart.
 //!
 //! The build fails with the reason when the description is one the glue cannot serve, and,
 //! when the guid is not the hash of the content, with the value to write there.
@@ -9,7 +10,6 @@
 use std::path::PathBuf;
 
 const DESCRIPTION: &str = "modelDescription.xml";
-const MODEL_IDENTIFIER: &str = "FlexibleLinkPiezo";
 
 fn main() {
     println!("cargo:rerun-if-changed={DESCRIPTION}");
@@ -18,11 +18,6 @@ fn main() {
         .unwrap_or_else(|e| panic!("cannot read {DESCRIPTION}: {e}"));
     let md =
         fmi2_description::check_for_export(&xml).unwrap_or_else(|e| panic!("{DESCRIPTION}: {e}"));
-    assert_eq!(
-        md.cs_model_identifier.as_deref(),
-        Some(MODEL_IDENTIFIER),
-        "{DESCRIPTION}: the library is built as lib{MODEL_IDENTIFIER}"
-    );
     let source = fmi2_description::generate(&md, DESCRIPTION)
         .unwrap_or_else(|e| panic!("{DESCRIPTION}: {e}"));
     let out =

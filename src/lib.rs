@@ -1,14 +1,44 @@
 //! FlexibleLinkPiezo: the flexible link manipulator's beam model ([`model`], the
-//! `flexible-link-model` crate) exported as an FMI 2.0 Co-Simulation FMU ([`fmi`]).
+//! `flexible-link-model` crate) exported as an FMI 2.0 Co-Simulation FMU through the project's
+//! generic glue (`fmi2-export`). The plant is the [`Plant`] model over a [field
+//! table](fields); it adds no physics.
 //!
 //! The crate root is the FMU's surface for Rust callers (the tests, the in-process master):
 //! the exported `fmi2…` functions, the value-reference constants [`vr`], the [`GUID`] and the
-//! variable table generated from `modelDescription.xml`.
+//! variable table generated from `modelDescription.xml` by `build.rs`.
 
-pub mod fmi;
 pub use flexible_link_model as model;
 
-pub use fmi::description::{LOG_CATEGORIES, MODEL_IDENTIFIER};
-pub use fmi::functions::*;
-pub use fmi::state::{FORMAT_VERSION as STATE_FORMAT_VERSION, MAGIC as STATE_MAGIC};
-pub use fmi::{vr, Causality, Start, Type, Variability, Variable, GUID, VARIABLES};
+pub mod fields;
+pub mod plant;
+
+pub use fmi2_export::{Causality, Start, Type, Variability, Variable};
+pub use plant::{Plant, PlantSnapshot};
+
+include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
+
+/// The first bytes of the plant's serialized FMU states.
+pub const STATE_MAGIC: [u8; 8] = *b"FLPZSTAT";
+/// Bump when [`PlantSnapshot`] changes: older bytes are then refused rather than misread.
+pub const STATE_FORMAT_VERSION: u32 = 1;
+
+/// The plant's FMU states as bytes (the format of `fmi2SerializeFMUstate`).
+pub mod state {
+    use crate::{Plant, PlantSnapshot};
+
+    /// A whole FMU state of the plant: the glue's phase and times, then [`PlantSnapshot`]
+    /// (whose fields read through it: `s.link` is `s.model.link`).
+    pub type Snapshot = fmi2_export::Snapshot<PlantSnapshot>;
+
+    /// The serialized bytes of `s`.
+    pub fn serialize(s: &Snapshot) -> Vec<u8> {
+        fmi2_export::state::serialize::<Plant>(s)
+    }
+
+    /// The state in `bytes`, or why they are not one of the plant's.
+    pub fn deserialize(bytes: &[u8]) -> fmi2_export::Outcome<Snapshot> {
+        fmi2_export::state::deserialize::<Plant>(bytes)
+    }
+}
+
+fmi2_export::export_fmi2!(plant::Plant);

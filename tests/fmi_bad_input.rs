@@ -4,8 +4,8 @@ mod fmi_common;
 
 use std::ptr::{null, null_mut};
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::{vr, GUID};
+use flexible_link_piezo::*;
+use flexible_link_piezo::{vr, GUID};
 use fmi_common::*;
 use fmi_sys::fmi2::*;
 

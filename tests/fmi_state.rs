@@ -5,8 +5,8 @@ mod fmi_common;
 
 use std::ptr::null_mut;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::vr;
+use flexible_link_piezo::vr;
+use flexible_link_piezo::*;
 use fmi_common::*;
 use fmi_sys::fmi2::*;
 

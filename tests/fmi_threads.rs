@@ -7,8 +7,8 @@ mod fmi_common;
 use std::sync::{Arc, Barrier};
 use std::thread;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::vr;
+use flexible_link_piezo::vr;
+use flexible_link_piezo::*;
 use fmi_common::*;
 use fmi_sys::fmi2::*;
 

@@ -5,8 +5,8 @@
 
 mod fmi_common;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::{vr, Causality, Start, Type, Variability, VARIABLES};
+use flexible_link_piezo::*;
+use flexible_link_piezo::{vr, Causality, Start, Type, Variability, VARIABLES};
 use fmi_common::*;
 
 fn get(f: &Fmu, ty: Type, r: u32) -> (i32, Start) {

@@ -12,8 +12,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 use std::ptr::null_mut;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::vr;
+use flexible_link_piezo::vr;
+use flexible_link_piezo::*;
 use fmi_common::*;
 use fmi_sys::fmi2::*;
 use fuzz_harness::{call_sequence, deserialize_state, state_header};
@@ -168,7 +168,7 @@ fn parameters_the_eigen_analysis_cannot_handle_are_refused() {
 /// the link (what fmi2DoStep already refused to step into).
 #[test]
 fn states_with_non_finite_or_unreachable_values_are_refused() {
-    use flexible_link_piezo::fmi::state;
+    use flexible_link_piezo::state;
     let f = Fmu::initialized();
     assert_eq!(f.set_real(vr::MOTOR_ACCELERATION, 30.0), OK);
     for k in 0..5 {

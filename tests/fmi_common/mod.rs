@@ -5,8 +5,8 @@
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::sync::Mutex;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::{vr, GUID};
+use flexible_link_piezo::*;
+use flexible_link_piezo::{vr, GUID};
 use fmi_sys::fmi2::*;
 
 extern "C" {

@@ -22,10 +22,10 @@
 use std::ffi::{c_char, CString};
 use std::ptr::null_mut;
 
-use flexible_link_piezo::fmi::description::LOG_CATEGORIES;
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::state::{FORMAT_VERSION, MAGIC};
-use flexible_link_piezo::fmi::{vr, GUID, VARIABLES};
+use flexible_link_piezo::LOG_CATEGORIES;
+use flexible_link_piezo::*;
+use flexible_link_piezo::{vr, GUID, VARIABLES};
+use flexible_link_piezo::{STATE_FORMAT_VERSION as FORMAT_VERSION, STATE_MAGIC as MAGIC};
 use fmi_sys::fmi2::*;
 
 use super::fmi_common::{callbacks, Recorder};

@@ -12,19 +12,24 @@ use fmi_sys::fmi2::{
     fmi2Status_fmi2Error, fmi2Status_fmi2Fatal, fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
 };
 
-use super::description::LOG_CATEGORIES;
-
-/// The categories messages are logged under (names as in the description's LogCategories).
+/// The categories messages are logged under. Every FMU's description declares them (and
+/// `logAll`) as its LogCategories, under these names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
+    /// State changes and what the model did (built, retuned).
     Events,
+    /// One line per call of an exported function.
     Calls,
+    /// Warnings.
     Warning,
+    /// Refused and failed calls (always logged).
     Error,
+    /// Internal errors (always logged).
     Fatal,
 }
 
 impl Category {
+    /// The category's name in the description.
     pub fn name(self) -> &'static str {
         match self {
             Category::Events => "logEvents",
@@ -60,13 +65,16 @@ pub struct Logger {
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     enabled: [bool; 5],
+    /// The description's LogCategories, the names fmi2SetDebugLogging accepts.
+    categories: &'static [&'static str],
 }
 
 /// "logAll" switches every category; it is in the description but is not a message category.
 const LOG_ALL: &str = "logAll";
 
 impl Logger {
-    /// Copies what it needs from `functions` (the master need not keep the struct alive).
+    /// Copies what it needs from `functions` (the master need not keep the struct alive);
+    /// `categories` are the description's LogCategories.
     ///
     /// # Safety
     /// `functions` must be null or point to a valid `fmi2CallbackFunctions`.
@@ -74,6 +82,7 @@ impl Logger {
         functions: *const fmi2CallbackFunctions,
         instance_name: CString,
         logging_on: bool,
+        categories: &'static [&'static str],
     ) -> Logger {
         let (callback, environment) = match functions.as_ref() {
             Some(f) => (f.logger, f.componentEnvironment),
@@ -84,9 +93,11 @@ impl Logger {
             environment,
             instance_name,
             enabled: [logging_on; 5],
+            categories,
         }
     }
 
+    /// The instance name the master gave.
     pub fn instance_name(&self) -> &str {
         self.instance_name.to_str().unwrap_or("?")
     }
@@ -94,10 +105,10 @@ impl Logger {
     /// fmi2SetDebugLogging: `categories` empty means all of them. Unknown names are refused
     /// (and nothing is changed), naming the first one.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
-        if let Some(bad) = categories.iter().find(|c| !LOG_CATEGORIES.contains(c)) {
+        if let Some(bad) = categories.iter().find(|c| !self.categories.contains(c)) {
             return Err(format!(
                 "unknown log category \"{bad}\"; the categories are {}",
-                LOG_CATEGORIES.join(", ")
+                self.categories.join(", ")
             ));
         }
         if categories.is_empty() || categories.contains(&LOG_ALL) {
@@ -111,6 +122,7 @@ impl Logger {
         Ok(())
     }
 
+    /// Whether messages of `category` reach the master.
     pub fn is_enabled(&self, category: Category) -> bool {
         matches!(category, Category::Error | Category::Fatal)
             || self.enabled[Category::ALL.iter().position(|c| *c == category).unwrap()]

@@ -1,0 +1,305 @@
+//! The plant as a [`Model`] of the generic glue: variables to and from [`Parameters`] and
+//! [`Inputs`] through the [field table](crate::fields), outputs and natural frequencies of the
+//! built [`FlexibleLink`], its step and its part of an FMU state. It adds no physics.
+
+use fmi2_export::{
+    refuse, unhandled, Category, Context, Failure, Model, Outcome, Phase, Snapshot, Variable,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::fields::{field, Field, FIELDS};
+use crate::model::{FlexibleLink, Inputs, LinkState, Parameters, StepError};
+
+/// The plant FMU's model.
+#[derive(Default)]
+pub struct Plant {
+    params: Parameters,
+    /// Input values at the current time and their rates (fmi2SetRealInputDerivatives).
+    inputs: Inputs,
+    /// Built at fmi2ExitInitializationMode, or earlier when an output or calculated parameter
+    /// is read in initialization mode; dropped when a fixed parameter changes before that.
+    link: Option<FlexibleLink>,
+    /// natural_frequency[1..5], computed once per built model (they need an eigen-analysis).
+    frequencies: Option<Vec<f64>>,
+}
+
+/// The plant's part of an FMU state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlantSnapshot {
+    /// The parameters.
+    pub params: Parameters,
+    /// The inputs and their rates.
+    pub inputs: Inputs,
+    /// None before the model is built (instantiated or initialization mode).
+    pub link: Option<LinkState>,
+}
+
+impl Plant {
+    /// The model for the current parameters, built now if need be. A parameter the model
+    /// cannot run with is refused here with its name and value.
+    fn link(&mut self, ctx: &Context) -> Outcome<&mut FlexibleLink> {
+        if self.link.is_none() {
+            let link = FlexibleLink::new(&self.params)
+                .map_err(|e| Failure::Refused(format!("invalid parameter: {e}")))?;
+            ctx.log(
+                Category::Events,
+                &format!("model built: {} modes", link.integrator().mode_count()),
+            );
+            self.link = Some(link);
+            self.frequencies = None;
+        }
+        Ok(self.link.as_mut().expect("just built"))
+    }
+
+    /// natural_frequency[k] for k = 1..=5 (0 for a mode that does not exist or diverged).
+    fn natural_frequency(&mut self, ctx: &Context, k: usize) -> Outcome<f64> {
+        if self.frequencies.is_none() {
+            let f = self.link(ctx)?.initial_natural_frequencies();
+            self.frequencies = Some(f);
+        }
+        let f = self.frequencies.as_ref().expect("just computed");
+        Ok(f.get(k - 1).copied().unwrap_or(0.0))
+    }
+
+    /// Takes new parameter values: before initialisation ends they are stored (and checked at
+    /// fmi2ExitInitializationMode); afterwards the model retunes, refusing what it cannot
+    /// honour.
+    fn commit_params(&mut self, ctx: &Context, params: Parameters, changed: bool) -> Outcome {
+        if !changed || params == self.params {
+            return Ok(());
+        }
+        match ctx.phase() {
+            Phase::Instantiated | Phase::InitializationMode => {
+                self.link = None;
+                self.frequencies = None;
+            }
+            _ => {
+                let link = self
+                    .link
+                    .as_mut()
+                    .ok_or_else(|| Failure::Refused("no model to retune".into()))?;
+                link.retune(&params)
+                    .map_err(|e| Failure::Refused(format!("parameter refused: {e}")))?;
+            }
+        }
+        self.params = params;
+        ctx.log(Category::Events, "parameters changed");
+        Ok(())
+    }
+}
+
+impl Model for Plant {
+    const GUID: &'static str = crate::GUID;
+    const MODEL_IDENTIFIER: &'static str = crate::MODEL_IDENTIFIER;
+    const VARIABLES: &'static [Variable] = crate::VARIABLES;
+    const LOG_CATEGORIES: &'static [&'static str] = crate::LOG_CATEGORIES;
+    const STATE_MAGIC: [u8; 8] = crate::STATE_MAGIC;
+    const STATE_FORMAT_VERSION: u32 = crate::STATE_FORMAT_VERSION;
+    type Snapshot = PlantSnapshot;
+
+    fn get_real(&mut self, ctx: &Context, v: &'static Variable) -> Outcome<f64> {
+        match field(v.vr) {
+            Some(Field::NaturalFrequency(k)) => self.natural_frequency(ctx, *k),
+            Some(Field::Output(output)) => {
+                let voltage = self.inputs.actuator_voltage;
+                Ok(output(&self.link(ctx)?.outputs(voltage)))
+            }
+            Some(Field::Input { value, .. }) => Ok(*value(&mut self.inputs)),
+            Some(Field::Real(param)) => Ok(*param(&mut self.params)),
+            _ => unhandled(v),
+        }
+    }
+
+    fn get_integer(&mut self, _: &Context, v: &'static Variable) -> Outcome<i32> {
+        match field(v.vr) {
+            Some(Field::Integer { get, .. }) => Ok(get(&self.params)),
+            _ => unhandled(v),
+        }
+    }
+
+    fn get_boolean(&mut self, _: &Context, v: &'static Variable) -> Outcome<bool> {
+        match field(v.vr) {
+            Some(Field::Boolean(param)) => Ok(*param(&mut self.params)),
+            _ => unhandled(v),
+        }
+    }
+
+    fn set_reals(&mut self, ctx: &Context, values: &[(&'static Variable, f64)]) -> Outcome {
+        let mut params = self.params.clone();
+        let mut inputs = self.inputs;
+        let mut changed = false;
+        for &(v, x) in values {
+            match field(v.vr) {
+                Some(Field::Input { value, rate }) => {
+                    // A newly set input value starts a new Taylor series: its old rate no
+                    // longer applies.
+                    *value(&mut inputs) = x;
+                    *rate(&mut inputs) = 0.0;
+                }
+                Some(Field::Real(param)) => {
+                    *param(&mut params) = x;
+                    changed = true;
+                }
+                _ => return unhandled(v),
+            }
+        }
+        self.commit_params(ctx, params, changed)?;
+        self.inputs = inputs;
+        Ok(())
+    }
+
+    fn set_integers(&mut self, ctx: &Context, values: &[(&'static Variable, i32)]) -> Outcome {
+        let mut params = self.params.clone();
+        for &(v, x) in values {
+            match field(v.vr) {
+                Some(Field::Integer { set, .. }) => set(&mut params, x)
+                    .or_else(|why| refuse(format!("{} = {x}: {why}", v.describe())))?,
+                _ => return unhandled(v),
+            }
+        }
+        self.commit_params(ctx, params, !values.is_empty())
+    }
+
+    fn set_booleans(&mut self, ctx: &Context, values: &[(&'static Variable, bool)]) -> Outcome {
+        let mut params = self.params.clone();
+        for &(v, x) in values {
+            match field(v.vr) {
+                Some(Field::Boolean(param)) => *param(&mut params) = x,
+                _ => return unhandled(v),
+            }
+        }
+        self.commit_params(ctx, params, !values.is_empty())
+    }
+
+    /// First derivatives of the Real inputs, used over the next step; a later fmi2SetReal of
+    /// the same input resets its derivative to zero.
+    fn set_input_derivatives(
+        &mut self,
+        _: &Context,
+        values: &[(&'static Variable, f64)],
+    ) -> Outcome {
+        let mut inputs = self.inputs;
+        for &(v, x) in values {
+            match field(v.vr) {
+                Some(Field::Input { rate, .. }) => *rate(&mut inputs) = x,
+                _ => return unhandled(v),
+            }
+        }
+        self.inputs = inputs;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, ctx: &Context) -> Outcome {
+        self.link(ctx).map(|_| ())
+    }
+
+    fn do_step(&mut self, _: &Context, t: f64, h: f64) -> Outcome {
+        let inputs = self.inputs;
+        let link = self.link.as_mut().expect("a model exists in StepComplete");
+        match link.advance(h, &inputs) {
+            Ok(()) => {}
+            // Too long a step changes nothing: the master may retry with shorter ones.
+            Err(e @ StepError::TooLong { .. }) => return refuse(format!("{e}")),
+            Err(e) => {
+                return Err(Failure::Failed(format!(
+                    "step from t = {t} with h = {h} failed: {e}"
+                )))
+            }
+        }
+        // The inputs are a first-order Taylor series valid until the master sets them again.
+        let mut start = inputs;
+        for (_, f) in FIELDS {
+            if let Field::Input { value, rate } = f {
+                *value(&mut self.inputs) += *rate(&mut start) * h;
+            }
+        }
+        Ok(())
+    }
+
+    fn snapshot(&self, ctx: &Context) -> PlantSnapshot {
+        PlantSnapshot {
+            params: self.params.clone(),
+            inputs: self.inputs,
+            // In initialization mode a model built early has not moved yet: it is rebuilt.
+            link: match ctx.phase() {
+                Phase::StepComplete | Phase::Terminated => {
+                    self.link.as_ref().map(|l| l.state().clone())
+                }
+                _ => None,
+            },
+        }
+    }
+
+    /// The model is kept when its parameters are the snapshot's, retuned when only tunable
+    /// ones differ, rebuilt otherwise; unchanged if the snapshot cannot be restored.
+    fn restore(&mut self, _: &Context, s: &Snapshot<PlantSnapshot>) -> Outcome {
+        let mut link = self.link.take();
+        let result = restore_link(&mut link, s);
+        self.link = link;
+        if !result? {
+            self.frequencies = None;
+        }
+        self.params = s.params.clone();
+        self.inputs = s.inputs;
+        Ok(())
+    }
+
+    /// Finite numbers (the FMU never stores others), a model exactly where one exists.
+    fn check_snapshot(s: &Snapshot<PlantSnapshot>) -> Outcome {
+        let mut params = s.params.clone();
+        let mut inputs = s.inputs;
+        let mut reals = Vec::new();
+        for (_, f) in FIELDS {
+            match f {
+                Field::Real(param) => reals.push(*param(&mut params)),
+                Field::Input { value, rate } => {
+                    reals.push(*value(&mut inputs));
+                    reals.push(*rate(&mut inputs));
+                }
+                _ => {}
+            }
+        }
+        if let Some(x) = reals.into_iter().find(|x| !x.is_finite()) {
+            return refuse(format!(
+                "serialized state has a non-finite parameter or input ({x})"
+            ));
+        }
+        let built = matches!(s.phase, Phase::StepComplete | Phase::Terminated);
+        if built != s.link.is_some() {
+            return refuse(format!(
+                "serialized state is inconsistent (phase {:?})",
+                s.phase
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Makes `link` the snapshot's model; Ok(true) if the existing one was kept as it was.
+/// On error `link` is left as it was.
+fn restore_link(link: &mut Option<FlexibleLink>, s: &PlantSnapshot) -> Outcome<bool> {
+    let Some(state) = &s.link else {
+        let kept = link.is_none();
+        *link = None;
+        return Ok(kept);
+    };
+    let refused = |e: String| Failure::Refused(format!("cannot restore the FMU state: {e}"));
+    if let Some(l) = link.as_mut() {
+        if l.parameters() == &s.params {
+            l.set_state(state.clone())
+                .map_err(|e| refused(e.to_string()))?;
+            return Ok(true);
+        }
+        let mut retuned = l.clone();
+        if retuned.retune(&s.params).is_ok() && retuned.set_state(state.clone()).is_ok() {
+            *link = Some(retuned);
+            return Ok(true);
+        }
+    }
+    let mut fresh = FlexibleLink::new(&s.params).map_err(|e| refused(e.to_string()))?;
+    fresh
+        .set_state(state.clone())
+        .map_err(|e| refused(e.to_string()))?;
+    *link = Some(fresh);
+    Ok(false)
+}
