@@ -1,10 +1,11 @@
-//! The packed FMU through another master: the `fmi` crate's importer (rust-fmi 0.8, FMI 2.0 only)
-//! opens `target/fmu/FlexibleLinkPiezo.fmu` itself (unzip, description, dlopen), and runs the
+//! The packed FMU through the `fmi` crate's importer (rust-fmi 0.8, FMI 2.0 only), which opens
+//! `target/fmu/FlexibleLinkPiezo.fmu` by itself (unzip, description, dlopen), and runs the
 //! cross-check scenario of `cargo fmu build` — the 90° cycloidal move and, later, a voltage pulse
 //! — from the published `FlexibleLinkPiezo_in.csv`.
 //!
-//! The reference is `FlexibleLinkPiezo_ref.csv`, which a different master computed: the fmu
-//! tool's own libloading master (`fmu/src/demo/master.rs`) when it packed the FMU. Every output
+//! The reference is `FlexibleLinkPiezo_ref.csv`, which `cargo fmu build` computed when it packed
+//! the FMU, through its own importer module (`fmu/src/importer.rs`, over the same crate but a
+//! different driving loop); fmpy and fmi-sim (tests/python) compare with the same file. Every output
 //! must agree within the cross-check tolerance, `RelTol` of `_ref.opt` (1e-6) times the output's
 //! peak. Why that tolerance: both masters run the same binary on the same input samples; the one
 //! freedom left to a master, how it rounds the step sizes t[k+1] − t[k], changes the strain by

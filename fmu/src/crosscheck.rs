@@ -10,16 +10,16 @@
 //!     ReadMe.md            the scenario, how the reference was made, how to compare with it
 //! ```
 //!
-//! The reference is computed by the packed FMU itself: the `.fmu` just written is unpacked and
-//! its `binaries/linux64/<model>.so` is loaded with libloading by the demo's master
-//! (`demo::master`), which calls the exported FMI 2.0 functions as any importer does; the model
-//! library this tool links for other purposes is not called.
+//! The reference is computed by the packed FMU itself: the `.fmu` just written is opened by the
+//! tool's importer ([`crate::importer`], over the `fmi` crate), which loads its
+//! `binaries/linux64/<model>.so` and calls the exported FMI 2.0 functions as any importer does;
+//! the model library this tool links for other purposes is not called.
 //!
 //! The scenario is the 90° cycloidal move of the motor followed, during the free vibration, by a
 //! smooth voltage pulse on the actuator. Both inputs are continuous (no jump on a communication
 //! point), so importers that resolve a jump differently (left or right value) still agree.
 
-use crate::demo::master::Fmu;
+use crate::importer::{Fmu, Instance};
 use flexible_link_piezo::model::motion::CycloidalMove;
 use fmi2_description::ModelDescription;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -114,15 +114,14 @@ fn reference_run(
     outputs: &[&str],
     inputs: &[Vec<f64>],
 ) -> Result<Vec<Vec<f64>>, String> {
-    let fmu = Fmu::unpack(fmu, "crosscheck")?;
-    let inst = fmu.start("crosscheck_reference", &[], STOP_TIME)?;
-    let d = &fmu.description;
-    let in_vr = [d.vr(MOTOR_ACCELERATION)?, d.vr(ACTUATOR_VOLTAGE)?];
+    let fmu = Fmu::open(fmu)?;
+    let mut inst = fmu.start("crosscheck_reference", &[], STOP_TIME)?;
+    let in_vr = [fmu.vr(MOTOR_ACCELERATION)?, fmu.vr(ACTUATOR_VOLTAGE)?];
     let out_vr = outputs
         .iter()
-        .map(|n| d.vr(n))
+        .map(|n| fmu.vr(n))
         .collect::<Result<Vec<_>, _>>()?;
-    let record = |t: f64| -> Result<Vec<f64>, String> {
+    let record = |inst: &mut Instance, t: f64| -> Result<Vec<f64>, String> {
         let mut row = vec![t];
         for &vr in &out_vr {
             let v = inst.get_real(vr)?;
@@ -142,11 +141,11 @@ fn reference_run(
         inst.set_real(in_vr[1], row[2])?;
         if k == 0 {
             // Outputs that depend on the inputs directly (actuator_moment) see the first sample.
-            rows.push(record(t)?);
+            rows.push(record(&mut inst, t)?);
         }
         if let Some(next) = inputs.get(k + 1) {
             inst.do_step(t, next[0] - t)?;
-            rows.push(record(next[0])?);
+            rows.push(record(&mut inst, next[0])?);
         }
     }
     inst.terminate()?;

@@ -15,13 +15,28 @@ fn text(b: &[u8]) -> String {
 }
 
 #[test]
-fn help_lists_the_commands() {
+fn help_lists_the_commands_and_each_command_its_options() {
     for flag in ["--help", "-h", "help"] {
         let out = fmu(&[flag]);
         assert!(out.status.success(), "{flag}: {}", text(&out.stderr));
         let help = text(&out.stdout);
-        for word in ["build", "demo", "variables", "--no-cargo", "--out"] {
+        for word in ["build", "demo", "variables", "CARGO_TARGET_DIR"] {
             assert!(help.contains(word), "{flag}: help does not mention {word}");
+        }
+    }
+    for (command, options) in [
+        ("build", &["--no-cargo", "--out"][..]),
+        ("demo", &["--fmu", "--out", "DEMO_FONT"][..]),
+        ("variables", &["--write-readme"][..]),
+    ] {
+        let out = fmu(&[command, "--help"]);
+        assert!(out.status.success(), "{command}: {}", text(&out.stderr));
+        let help = text(&out.stdout);
+        for option in options {
+            assert!(
+                help.contains(option),
+                "{command} --help does not mention {option}"
+            );
         }
     }
 }
@@ -30,13 +45,21 @@ fn help_lists_the_commands() {
 fn unknown_commands_and_options_fail_with_a_message() {
     let out = fmu(&["frobnicate"]);
     assert!(!out.status.success());
-    assert!(text(&out.stderr).contains("unknown command \"frobnicate\""));
+    assert!(
+        text(&out.stderr).contains("'frobnicate'"),
+        "{}",
+        text(&out.stderr)
+    );
     let out = fmu(&["build", "--bogus"]);
     assert!(!out.status.success());
     assert!(text(&out.stderr).contains("--bogus"));
     let out = fmu(&["build", "--out"]);
     assert!(!out.status.success());
-    assert!(text(&out.stderr).contains("--out needs a path"));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("--out") && err.contains("value is required"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! Runs of the packed FMU for the studies: a parameter set, a model preset, a motor motion and
 //! an optional P controller, stepped at 1 kHz through the FMI functions.
 
-use super::master::{Fmu, Instance, Value};
+use crate::importer::{Fmu, Instance, Value};
 
 /// The communication step: the paper's 1 kHz sampling.
 pub const H: f64 = 1e-3;
@@ -40,7 +40,7 @@ pub fn frequencies(
     extra: &[(&str, Value)],
     n: usize,
 ) -> Result<Vec<f64>, String> {
-    let inst = start(fmu, set, model, extra, 1.0)?;
+    let mut inst = start(fmu, set, model, extra, 1.0)?;
     (1..=n)
         .map(|i| inst.real(&format!("natural_frequency[{i}]")))
         .collect()
@@ -126,8 +126,7 @@ pub fn simulate(
         .unwrap_or_default();
     let steps = (t_max / H - 1e-9).ceil() as usize;
     // The stop time a little beyond the last communication point, so rounding never refuses it.
-    let inst = start(fmu, set, model, &limits, steps as f64 * H + 0.5 * H)?;
-    let d = &fmu.description;
+    let mut inst = start(fmu, set, model, &limits, steps as f64 * H + 0.5 * H)?;
     let [acc, volt, strain, angle, moment] = [
         "motor_acceleration",
         "actuator_voltage",
@@ -135,7 +134,7 @@ pub fn simulate(
         "motor_angle",
         "actuator_moment",
     ]
-    .map(|n| d.vr(n));
+    .map(|n| fmu.vr(n));
     let (acc, volt, strain, angle, moment) = (acc?, volt?, strain?, angle?, moment?);
     let d1 = inst.real("piezo_constant")?;
     let mut tr = Trace::default();

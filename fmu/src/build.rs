@@ -1,0 +1,327 @@
+//! `cargo fmu build` as a library function: builds every FMU crate of [`FMUS`] in release and
+//! packs each one's `<modelIdentifier>.fmu` (its `modelDescription.xml` verbatim, the cdylib as
+//! `binaries/linux64/<modelIdentifier>.so`, `documentation/index.html`), reproducibly.
+
+use crate::{docs, pack};
+use fmi2_description::ModelDescription;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// One FMU of the workspace: a crate with its own `modelDescription.xml` and a cdylib.
+#[derive(Clone, Copy, Debug)]
+pub struct FmuCrate {
+    /// The cargo package name (`cargo build -p <package>`).
+    pub package: &'static str,
+    /// The crate's directory relative to the workspace root (holds `modelDescription.xml`).
+    pub crate_dir: &'static str,
+    /// The file name of the cdylib cargo writes to `target/release/`.
+    pub library: &'static str,
+}
+
+/// Every FMU `cargo fmu build` builds and packs. The first is the plant, the one the
+/// cross-check files and the demo are about.
+pub const FMUS: &[FmuCrate] = &[FmuCrate {
+    package: "flexible-link-piezo",
+    crate_dir: ".",
+    library: "libflexible_link_piezo.so",
+}];
+
+/// What `cargo fmu build` is asked to do.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// Pack the libraries already in `target/release` without running `cargo build`.
+    pub no_cargo: bool,
+    /// Where the plant's FMU goes (the others beside it); default `target/fmu/`.
+    pub out: Option<PathBuf>,
+}
+
+/// One packed FMU.
+#[derive(Clone, Debug)]
+pub struct Packed {
+    /// The archive's path.
+    pub path: PathBuf,
+    /// Its description, as packed.
+    pub description: ModelDescription,
+}
+
+/// The workspace root: the parent of this crate's manifest directory.
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("fmu/ has a parent")
+        .to_path_buf()
+}
+
+/// The target directory, honouring `CARGO_TARGET_DIR` as cargo does.
+pub fn target_dir(root: &Path) -> PathBuf {
+    match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(d) if !d.is_empty() => {
+            let d = PathBuf::from(d);
+            if d.is_absolute() {
+                d
+            } else {
+                std::env::current_dir().map(|c| c.join(&d)).unwrap_or(d)
+            }
+        }
+        _ => root.join("target"),
+    }
+}
+
+/// The bytes and the parsed content of `dir/modelDescription.xml`.
+pub fn read_description(dir: &Path) -> Result<(Vec<u8>, ModelDescription), String> {
+    let path = dir.join("modelDescription.xml");
+    let bytes = std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let text =
+        std::str::from_utf8(&bytes).map_err(|e| format!("{} is not UTF-8: {e}", path.display()))?;
+    let md = ModelDescription::parse(text).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok((bytes, md))
+}
+
+/// What a master needs of the description for the FMU to load at all; returns the
+/// Co-Simulation model identifier.
+pub fn check_description(md: &ModelDescription) -> Result<&str, String> {
+    if md.fmi_version != "2.0" {
+        return Err(format!(
+            "modelDescription.xml: fmiVersion is {:?}, expected \"2.0\"",
+            md.fmi_version
+        ));
+    }
+    let id = match md.cs_model_identifier.as_deref() {
+        Some(id) if !id.trim().is_empty() => id,
+        Some(_) => return Err("modelDescription.xml: empty CoSimulation modelIdentifier".into()),
+        None => return Err("modelDescription.xml: no <CoSimulation> element".into()),
+    };
+    if md.guid.trim().is_empty() {
+        return Err("modelDescription.xml: no guid".into());
+    }
+    Ok(id)
+}
+
+/// FMI functions every Co-Simulation FMU must export; a library without them cannot be loaded.
+const REQUIRED_SYMBOLS: [&str; 6] = [
+    "fmi2GetVersion",
+    "fmi2Instantiate",
+    "fmi2SetupExperiment",
+    "fmi2DoStep",
+    "fmi2GetReal",
+    "fmi2FreeInstance",
+];
+
+/// The required FMI symbols whose names do not occur in the library (a cheap check that needs no
+/// ELF parser: an exported symbol's name is in the dynamic string table).
+fn missing_symbols(lib: &[u8]) -> Vec<&'static str> {
+    REQUIRED_SYMBOLS
+        .iter()
+        .copied()
+        .filter(|s| {
+            let mut needle = s.as_bytes().to_vec();
+            needle.push(0);
+            !lib.windows(needle.len()).any(|w| w == needle.as_slice())
+        })
+        .collect()
+}
+
+/// The archive's entries, from the description's bytes and the library's.
+fn fmu_entries(md_bytes: &[u8], md: &ModelDescription, id: &str, lib: Vec<u8>) -> Vec<pack::Entry> {
+    vec![
+        pack::Entry {
+            name: "modelDescription.xml".into(),
+            data: md_bytes.to_vec(),
+            mode: 0o644,
+        },
+        pack::Entry {
+            name: format!("binaries/linux64/{id}.so"),
+            data: lib,
+            mode: 0o755,
+        },
+        pack::Entry {
+            name: "documentation/index.html".into(),
+            data: docs::index_html(md).into_bytes(),
+            mode: 0o644,
+        },
+    ]
+}
+
+fn run_cargo(root: &Path) -> Result<(), String> {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let mut args = vec!["build", "--release"];
+    for f in FMUS {
+        args.extend(["-p", f.package]);
+    }
+    args.push("--lib");
+    eprintln!("cargo fmu: cargo {}", args.join(" "));
+    let status = Command::new(&cargo)
+        .args(&args)
+        .current_dir(root)
+        .status()
+        .map_err(|e| format!("cannot run {}: {e}", cargo.to_string_lossy()))?;
+    if !status.success() {
+        return Err(format!("cargo build failed ({status})"));
+    }
+    Ok(())
+}
+
+/// Packs one FMU crate's library into `out_dir/<modelIdentifier>.fmu` (or `out` if given).
+fn pack_one(
+    root: &Path,
+    target: &Path,
+    fmu: &FmuCrate,
+    out_dir: &Path,
+    out: Option<&Path>,
+) -> Result<Packed, String> {
+    let lib_path = target.join("release").join(fmu.library);
+    let lib = std::fs::read(&lib_path).map_err(|e| {
+        format!(
+            "cannot read {}: {e} (run without --no-cargo to build it)",
+            lib_path.display()
+        )
+    })?;
+    let (md_bytes, md) = read_description(&root.join(fmu.crate_dir))?;
+    let id = check_description(&md)
+        .map_err(|e| format!("{}: {e}", fmu.package))?
+        .to_string();
+    let missing = missing_symbols(&lib);
+    if !missing.is_empty() {
+        eprintln!(
+            "cargo fmu: warning: {} does not export {} — a master cannot load this FMU",
+            lib_path.display(),
+            missing.join(", ")
+        );
+    }
+    let bytes = pack::pack(&fmu_entries(&md_bytes, &md, &id, lib))
+        .map_err(|e| format!("cannot write the archive: {e}"))?;
+    let out = out.map_or_else(|| out_dir.join(format!("{id}.fmu")), Path::to_path_buf);
+    if let Some(dir) = out.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        }
+    }
+    // Write beside the target and rename, so a reader never sees half an archive.
+    let tmp = out.with_extension("fmu.part");
+    std::fs::write(&tmp, &bytes).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, &out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    let path = std::fs::canonicalize(&out).unwrap_or(out);
+    println!(
+        "FMU written: {} ({} bytes, {} variables, GUID {})",
+        path.display(),
+        bytes.len(),
+        md.variables.len(),
+        md.guid
+    );
+    Ok(Packed {
+        path,
+        description: md,
+    })
+}
+
+/// Builds (unless `no_cargo`) and packs every FMU of [`FMUS`]; the plant comes first.
+pub fn build_fmus(options: &Options) -> Result<Vec<Packed>, String> {
+    let root = workspace_root();
+    let target = target_dir(&root);
+    if !options.no_cargo {
+        run_cargo(&root)?;
+    }
+    let out_dir = match options.out.as_deref().map(Path::parent) {
+        Some(Some(dir)) => dir.to_path_buf(),
+        _ => target.join("fmu"),
+    };
+    FMUS.iter()
+        .enumerate()
+        .map(|(i, fmu)| {
+            let out = if i == 0 { options.out.as_deref() } else { None };
+            pack_one(&root, &target, fmu, &out_dir, out)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_missing_symbols_by_name() {
+        let mut lib = b"\x7fELF junk".to_vec();
+        for s in REQUIRED_SYMBOLS {
+            lib.extend_from_slice(s.as_bytes());
+            lib.push(0);
+        }
+        assert!(missing_symbols(&lib).is_empty());
+        // A prefix of a longer name is not the symbol itself.
+        let partial = b"fmi2DoStepX\0fmi2GetVersion\0".to_vec();
+        let m = missing_symbols(&partial);
+        assert!(
+            m.contains(&"fmi2DoStep") && !m.contains(&"fmi2GetVersion"),
+            "{m:?}"
+        );
+    }
+
+    #[test]
+    fn checks_version_identifier_and_guid() {
+        let ok = r#"<fmiModelDescription fmiVersion="2.0" guid="{x}">
+            <CoSimulation modelIdentifier="FlexibleLinkPiezo"/></fmiModelDescription>"#;
+        let md = ModelDescription::parse(ok).unwrap();
+        assert_eq!(check_description(&md), Ok("FlexibleLinkPiezo"));
+        for bad in [
+            ok.replace("2.0", "3.0"),
+            ok.replace("FlexibleLinkPiezo", " "),
+            ok.replace("{x}", ""),
+            ok.replace("CoSimulation", "ModelExchange"),
+        ] {
+            assert!(
+                check_description(&ModelDescription::parse(&bad).unwrap()).is_err(),
+                "{bad}"
+            );
+        }
+    }
+
+    #[test]
+    fn every_fmu_crate_has_a_description_and_a_distinct_identifier() {
+        let root = workspace_root();
+        let mut ids = Vec::new();
+        for f in FMUS {
+            let (_, md) = read_description(&root.join(f.crate_dir)).unwrap();
+            ids.push(check_description(&md).unwrap().to_string());
+            assert!(f.library.starts_with("lib") && f.library.ends_with(".so"));
+        }
+        let n = ids.len();
+        ids.sort();
+        ids.dedup();
+        assert_eq!(ids.len(), n, "two FMUs share a model identifier");
+        assert_eq!(
+            FMUS[0].package, "flexible-link-piezo",
+            "the plant comes first"
+        );
+    }
+
+    #[test]
+    fn fmu_layout_and_reproducibility_from_the_same_inputs() {
+        let xml =
+            br#"<fmiModelDescription fmiVersion="2.0" modelName="FlexibleLinkPiezo" guid="{x}">
+            <CoSimulation modelIdentifier="FlexibleLinkPiezo"/></fmiModelDescription>"#;
+        let md = ModelDescription::parse(std::str::from_utf8(xml).unwrap()).unwrap();
+        let lib = vec![1u8, 2, 3, 4];
+        let id = "FlexibleLinkPiezo";
+        let a = pack::pack(&fmu_entries(xml, &md, id, lib.clone())).unwrap();
+        let b = pack::pack(&fmu_entries(xml, &md, id, lib)).unwrap();
+        assert_eq!(a, b);
+        let mut z = zip::ZipArchive::new(std::io::Cursor::new(a)).unwrap();
+        let mut names: Vec<String> = (0..z.len())
+            .map(|i| z.by_index(i).unwrap().name().unwrap().to_string())
+            .collect();
+        names.retain(|n| !n.ends_with('/'));
+        names.sort();
+        assert_eq!(
+            names,
+            vec![
+                "binaries/linux64/FlexibleLinkPiezo.so",
+                "documentation/index.html",
+                "modelDescription.xml"
+            ]
+        );
+        let mut copied = Vec::new();
+        std::io::Read::read_to_end(&mut z.by_name("modelDescription.xml").unwrap(), &mut copied)
+            .unwrap();
+        assert_eq!(copied, xml.to_vec(), "the description is copied verbatim");
+    }
+}

@@ -1,0 +1,167 @@
+//! Study 5: peak strain and settling time against Kp, both drivers, the calibrated set's
+//! profile B.
+
+use super::control::{control_run, evaluate};
+use super::{paper, progress, us, Ctx, CONTROL_TIME, DRIVERS, V_MAX};
+use crate::demo::output::{fmt, Table};
+use crate::demo::plot::{Panel, Reference, Series, GREY, PALETTE};
+use crate::demo::signal;
+use crate::demo::sim::{Control, ParamSet};
+use plotters::prelude::SeriesLabelPosition;
+use std::fmt::Write as _;
+use std::time::Instant;
+
+/// The sweep's gain step [N·m] …
+const KP_STEP: f64 = 100.0;
+/// … and its number of steps above Kp = 0.
+const KP_STEPS: u32 = 30;
+
+pub(super) fn study(
+    cx: &mut Ctx,
+    set: &ParamSet,
+    t_move: f64,
+    started: Instant,
+) -> Result<(), String> {
+    let kps: Vec<f64> = (0..=KP_STEPS).map(|i| KP_STEP * f64::from(i)).collect();
+    let kp_max = KP_STEP * f64::from(KP_STEPS);
+    let unc = control_run(cx.fmu, set, t_move, None)?;
+    let unc_peak = signal::signed_peak(&unc.strain);
+    let mut cols: Vec<Vec<f64>> = vec![kps.clone()];
+    let mut panels = vec![
+        Panel::new(
+            "Peak gauge strain against Kp (calibrated set, profile B)",
+            "proportional gain Kp [N·m]",
+            "peak |ε| [µε]",
+        ),
+        Panel::new(
+            "2% settling time against Kp",
+            "proportional gain Kp [N·m]",
+            "2% settling time [s]",
+        ),
+    ];
+    let mut best = Vec::new();
+    let mut all_peaks: Vec<Vec<f64>> = Vec::new();
+    for (j, d) in DRIVERS.iter().enumerate() {
+        let mut peaks = Vec::new();
+        let mut settle = Vec::new();
+        for (i, &kp) in kps.iter().enumerate() {
+            let control = (kp > 0.0).then_some(Control {
+                kp,
+                v_min: d.v_min,
+                v_max: V_MAX,
+            });
+            let r = evaluate(control_run(cx.fmu, set, t_move, control)?, unc_peak);
+            peaks.push(if r.trace.failure.is_some() {
+                f64::NAN
+            } else {
+                us(r.peak).abs()
+            });
+            settle.push(r.settling.unwrap_or(f64::NAN));
+            if (i + 1) % 10 == 0 {
+                progress(
+                    &format!("  gains, {}: {}/{}", d.name, i + 1, kps.len()),
+                    started,
+                );
+            }
+        }
+        let argmin = |v: &[f64]| {
+            v.iter()
+                .enumerate()
+                .filter(|x| x.1.is_finite())
+                .min_by(|a, b| a.1.total_cmp(b.1))
+                .map(|(i, &x)| (kps[i], x))
+        };
+        best.push((d.name, argmin(&peaks), argmin(&settle)));
+        panels[0].series.push(Series::line(
+            d.name,
+            kps.iter().copied().zip(peaks.iter().copied()).collect(),
+            PALETTE[j],
+        ));
+        panels[1].series.push(Series::line(
+            d.name,
+            kps.iter().copied().zip(settle.iter().copied()).collect(),
+            PALETTE[j],
+        ));
+        all_peaks.push(peaks.clone());
+        cols.push(peaks);
+        cols.push(settle);
+    }
+    panels[0].h_refs.push(Reference {
+        label: format!(
+            "paper, measured uncontrolled {} µε",
+            paper::MEAS_UNCONTROLLED.abs()
+        ),
+        value: paper::MEAS_UNCONTROLLED.abs(),
+        color: GREY,
+    });
+    for (kp, one, v) in paper::MEAS_CONTROLLED {
+        panels[0].series.push(
+            Series::line(
+                format!(
+                    "paper, measured Kp = {kp}, {}: {v} µε",
+                    if one { "one-sided" } else { "both sides" }
+                ),
+                vec![(kp, v.abs())],
+                if one { PALETTE[0] } else { PALETTE[1] },
+            )
+            .dots(),
+        );
+    }
+    panels[0].legend = SeriesLabelPosition::UpperRight;
+    panels[1].y_range = Some((0.0, CONTROL_TIME));
+    cx.plot("gain_study.png", &panels, 1100, 900)?;
+    let refs: Vec<&[f64]> = cols.iter().map(|c| c.as_slice()).collect();
+    cx.csv(
+        "gain_study.csv",
+        &[
+            "kp_Nm",
+            "peak_abs_strain_one_sided_ue",
+            "settling_one_sided_s",
+            "peak_abs_strain_both_sides_ue",
+            "settling_both_sides_s",
+        ],
+        &refs,
+    )?;
+    let mut t = Table::new(&[
+        "driver",
+        "lowest peak ε [µε], at Kp [N·m]",
+        "shortest 2% settling [s] at Kp [N·m]",
+    ]);
+    for (name, p, s) in &best {
+        let cell = |v: &Option<(f64, f64)>, d| match v {
+            Some((kp, x)) => format!("{} at {kp}", fmt(*x, d)),
+            None => "—".into(),
+        };
+        t.row(vec![name.to_string(), cell(p, 1), cell(s, 2)]);
+    }
+    let _ = write!(
+        cx.report,
+        "## 5. Gain study\n\n\
+         Kp from 0 to {kp_max} N·m in steps of {KP_STEP}, each driver, the calibrated set's profile B; \
+         peak |ε| and 2% settling time as defined in study 4 (a gap: not settled within \
+         {CONTROL_TIME} s). CSV: `gain_study.csv`.\n\n![gain study](gain_study.png)\n\n"
+    );
+    cx.table(
+        &format!("5. Gain study (Kp 0…{kp_max} N·m): best gains"),
+        &t,
+    );
+    let peak_diff = all_peaks[0]
+        .iter()
+        .zip(&all_peaks[1])
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0f64, f64::max);
+    let same = if peak_diff < 0.5 {
+        "The two drivers give the same peak: the first peak is positive, where both may apply \
+         E > 0. "
+    } else {
+        ""
+    };
+    let _ = write!(
+        cx.report,
+        "Largest difference between the drivers' peaks over the sweep: {peak_diff:.2} µε. \
+         {same}Raising Kp \
+         beyond about 1000 N·m lowers the peak no further (the driver is saturated during it), \
+         and the settling time only grows with Kp (study 4, point 2).\n\n"
+    );
+    Ok(())
+}

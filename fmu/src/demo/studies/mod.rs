@@ -1,0 +1,156 @@
+//! The paper's six studies, each through the packed FMU (mode shapes excepted: the FMU does
+//! not expose them, so study 1 takes them from the `flexible-link-piezo` library). One file per
+//! study; this module holds what several share (the parameter sets' order, the drivers, the
+//! report context) and runs them in order.
+//!
+//! Every number in the tables and the prose is computed here or taken from a constant, the
+//! model's parameters or the FMU; the paper's figures appear only where labelled "paper"
+//! (module [`paper`]).
+
+mod campbell;
+mod control;
+mod free_vibration;
+mod gains;
+mod modes;
+mod moves;
+pub mod paper;
+
+use super::output::{transpose, write_csv, Table};
+use super::plot::{self, Panel};
+use crate::importer::Fmu;
+use std::fmt::Write as _;
+use std::path::Path;
+use std::time::Instant;
+
+/// The parameter sets' order: study 1 returns [Table I, calibrated].
+const TABLE1: usize = 0;
+/// The calibrated set, the primary one of every study after the first.
+const CALIBRATED: usize = 1;
+
+/// The driver's limit [V].
+const V_MAX: f64 = 150.0;
+/// How long each control run lasts: long enough for the uncontrolled link to settle to 2%.
+const CONTROL_TIME: f64 = 60.0;
+
+/// A driver of the piezo actuator.
+#[derive(Clone, Copy)]
+struct Driver {
+    /// Short key for file names.
+    key: &'static str,
+    /// The name the tables and plots show.
+    name: &'static str,
+    /// Its lower voltage limit [V] (the upper one is [`V_MAX`]).
+    v_min: f64,
+    /// Whether it applies only E ≥ 0 (the paper's one-sided case).
+    one_sided: bool,
+}
+
+const DRIVERS: [Driver; 2] = [
+    Driver {
+        key: "one_sided",
+        name: "one-sided (0…150 V)",
+        v_min: 0.0,
+        one_sided: true,
+    },
+    Driver {
+        key: "both_sides",
+        name: "both sides (±150 V)",
+        v_min: -V_MAX,
+        one_sided: false,
+    },
+];
+
+/// What the studies write into: the FMU they run, the output directory, the report and the
+/// terminal summary.
+struct Ctx<'a> {
+    fmu: &'a Fmu,
+    out: &'a Path,
+    report: String,
+    summary: String,
+}
+
+impl Ctx<'_> {
+    fn csv(&self, name: &str, header: &[&str], columns: &[&[f64]]) -> Result<(), String> {
+        write_csv(&self.out.join(name), header, &transpose(columns))
+    }
+
+    fn plot(&self, name: &str, panels: &[Panel], w: u32, h: u32) -> Result<(), String> {
+        plot::draw(&self.out.join(name), panels, w, h)
+    }
+
+    /// A table into both the report and the terminal summary.
+    fn table(&mut self, title: &str, t: &Table) {
+        let md = t.markdown();
+        let _ = writeln!(self.report, "{md}");
+        let _ = write!(self.summary, "\n{title}\n{md}");
+    }
+}
+
+/// A strain in µε.
+fn us(strain: f64) -> f64 {
+    strain * 1e6
+}
+
+/// A progress line on stderr, with the time since the demo started.
+fn progress(msg: &str, started: Instant) {
+    eprintln!("demo [{:6.1} s] {msg}", started.elapsed().as_secs_f64());
+}
+
+/// (t, scale·y) points up to `t_max`, for a plot.
+fn xy(t: &[f64], y: &[f64], scale: f64, t_max: f64) -> Vec<(f64, f64)> {
+    t.iter()
+        .zip(y)
+        .take_while(|(t, _)| **t <= t_max + 1e-12)
+        .map(|(&t, &y)| (t, y * scale))
+        .collect()
+}
+
+/// Runs studies 1–6 and writes `out/report.md`; returns the terminal summary.
+pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Result<String, String> {
+    let mut cx = Ctx {
+        fmu,
+        out,
+        report: String::new(),
+        summary: String::new(),
+    };
+    let _ = write!(
+        cx.report,
+        "# FlexibleLinkPiezo: the paper's studies through the FMU\n\n\
+         Written by `cargo fmu demo`. Every simulated number below comes from the packed \
+         `{}` (GUID `{}`), unzipped and loaded as an FMI 2.0 Co-Simulation master loads it: \
+         `fmi2Instantiate` with the packed description's GUID, parameters set by the value \
+         references read from the packed `modelDescription.xml`, `fmi2DoStep` at 1 ms. \
+         The one exception is the mode shapes of study 1, which the FMU does not expose: they \
+         come from the model library (`flexible-link-piezo`, the code the FMU wraps). The \
+         paper's figures appear only where labelled *paper*.\n\n",
+        fmu_path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or("FMU"),
+        fmu.guid()
+    );
+
+    progress("study 1: natural frequencies and calibration", started);
+    let sets = modes::study(&mut cx)?;
+    let primary = &sets[CALIBRATED];
+    progress("study 2: free vibration and FFT", started);
+    free_vibration::study(&mut cx, &sets)?;
+    progress("study 3: the 90° move (profile B by bisection)", started);
+    let fast = moves::study(&mut cx, &sets)?;
+    progress("study 4: P control", started);
+    control::study(&mut cx, &sets, &fast, started)?;
+    progress("study 5: gain study", started);
+    gains::study(&mut cx, primary, fast[CALIBRATED], started)?;
+    progress("study 6: Campbell diagram", started);
+    campbell::study(&mut cx, primary, fast[CALIBRATED])?;
+
+    let _ = write!(
+        cx.report,
+        "---\nThe whole demo took {:.1} s. Re-running `cargo fmu demo` replaces this directory.\n",
+        started.elapsed().as_secs_f64()
+    );
+    let path = out.join("report.md");
+    std::fs::write(&path, &cx.report)
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(cx.summary)
+}

@@ -1,0 +1,219 @@
+//! Study 1: the FMU's natural frequencies for both parameter sets and models, the calibration
+//! of the link's area moment to the paper's f₁, and the mode shapes (from the library).
+
+use super::{paper, Ctx};
+use crate::demo::output::{fmt, Table};
+use crate::demo::plot::{Panel, Reference, Series, GREY, PALETTE};
+use crate::demo::sim::{self, ParamSet};
+use flexible_link_piezo::model::sensor::deflection_row;
+use flexible_link_piezo::model::{Beam, Mesh, Modes, Parameters};
+use plotters::prelude::SeriesLabelPosition;
+use std::fmt::Write as _;
+
+/// How close to the paper's f₁ the calibration brings Model I's f1 (relative): see
+/// `sim::calibrate`.
+const CALIBRATION_TOL: f64 = 1e-7;
+
+/// Mode shapes from the library: positions and, per mode, v(x) normalised to max |v| = 1 with a
+/// positive tip; and the library's frequencies (a check on the FMU's).
+fn mode_shapes(model: i32, iz: f64, modes: usize) -> Result<(Vec<f64>, Vec<Vec<f64>>), String> {
+    let mut p = if model == 1 {
+        Parameters::model_i()
+    } else {
+        Parameters::model_ii()
+    };
+    p.link.area_moment = iz;
+    let mesh = Mesh::from_parameters(&p).map_err(|e| e.to_string())?;
+    let beam = Beam::assemble(&mesh, p.stiffness_damping, p.mass_damping);
+    let m = Modes::at_rest(&beam);
+    let length = mesh.length();
+    let xs: Vec<f64> = (0..=390).map(|i| length * i as f64 / 390.0).collect();
+    let rows: Vec<_> = xs.iter().map(|&x| deflection_row(&mesh, x)).collect();
+    let shapes = (0..modes)
+        .map(|j| {
+            let phi = m.shapes.column(j);
+            let v: Vec<f64> = rows.iter().map(|r| r.dot(&phi)).collect();
+            let tip = *v.last().unwrap_or(&1.0);
+            let max = v.iter().fold(0.0f64, |a, b| a.max(b.abs())).max(1e-300);
+            let s = if tip < 0.0 { -1.0 } else { 1.0 } / max;
+            v.iter().map(|x| x * s).collect()
+        })
+        .collect();
+    Ok((xs, shapes))
+}
+
+// The tables index several per-set arrays by mode number.
+#[allow(clippy::needless_range_loop)]
+pub(super) fn study(cx: &mut Ctx) -> Result<Vec<ParamSet>, String> {
+    // Table I's Iz is the FMU's own default (start value).
+    let iz_table1 = cx
+        .fmu
+        .start("demo_probe", &[], 1.0)?
+        .real("link_area_moment")?;
+    let table1 = ParamSet {
+        key: "table1",
+        name: "Table I",
+        link_area_moment: iz_table1,
+    };
+    let target = paper::EIGEN_HZ[0];
+    let (iz_cal, f1_cal, iterations) = sim::calibrate(cx.fmu, &table1, target, CALIBRATION_TOL)?;
+    let calibrated = ParamSet {
+        key: "calibrated",
+        name: "calibrated",
+        link_area_moment: iz_cal,
+    };
+    let sets = vec![table1, calibrated];
+    let mut freqs = Vec::new();
+    for set in &sets {
+        for model in [1, 2] {
+            freqs.push(sim::frequencies(cx.fmu, set, model, &[], 5)?);
+        }
+    }
+    let _ = write!(
+        cx.report,
+        "## Parameter sets\n\n\
+         * **Table I**: the paper's Table I as published (the FMU's defaults), link \
+         Iz = {:.4e} m⁴.\n\
+         * **calibrated**: as Table I but the link's area moment, chosen through the FMU so that \
+         Model I's first natural frequency is the paper's {target:.2} Hz: Iz ← Iz·({target:.2}/f₁)² \
+         with f₁ read from `natural_frequency[1]` of a new instance, {iterations} update(s) until \
+         |f₁/{target:.2} − 1| < {CALIBRATION_TOL:e} (f₁ = {f1_cal:.9} Hz): Iz = {:.6e} m⁴ = {:.4} × \
+         Table I. (A tighter test, e.g. 1e-9, is not reachable through the FMU: its f₁ scatters \
+         by a few 1e-8 relative between neighbouring Iz values, the clamp part being 10⁷ times \
+         stiffer than the link.) The link thickness h \
+         (the gauge's lever, ε = −(h/2)v″) stays Table I's {:.3} mm: the calibration stands for \
+         a softer effective bending stiffness EI, not a thinner link.\n\n\
+         The calibrated set is the primary one below (it matches the measured {:.2} Hz within \
+         {:.1}%); Table I is shown beside it.\n\n\
+         ## 1. Natural frequencies and mode shapes\n\n\
+         `natural_frequency[1..5]` of the FMU (calculated parameters, at rest).\n\n",
+        iz_table1,
+        iz_cal,
+        iz_cal / iz_table1,
+        cx.fmu
+            .start("demo_probe", &[], 1.0)?
+            .real("link_thickness")?
+            * 1e3,
+        paper::FFT_HZ[0],
+        (f1_cal / paper::FFT_HZ[0] - 1.0).abs() * 100.0,
+    );
+    let mut t = Table::new(&[
+        "mode",
+        "Table I, Model I [Hz]",
+        "Table I, Model II [Hz]",
+        "calibrated, Model I [Hz]",
+        "calibrated, Model II [Hz]",
+        "paper, Model I [Hz]",
+    ]);
+    for i in 0..5 {
+        t.row(vec![
+            (i + 1).to_string(),
+            fmt(freqs[0][i], 2),
+            fmt(freqs[1][i], 2),
+            fmt(freqs[2][i], 2),
+            fmt(freqs[3][i], 2),
+            paper::EIGEN_HZ
+                .get(i)
+                .map(|f| format!("{f:.2}"))
+                .unwrap_or_default(),
+        ]);
+    }
+    cx.table(
+        &format!(
+            "1. Natural frequencies [Hz] (calibrated link Iz = {:.4e} m⁴ = {:.3} × Table I)",
+            iz_cal,
+            iz_cal / iz_table1
+        ),
+        &t,
+    );
+    let ratio = |f: &[f64]| (f[1] / f[0], f[2] / f[0]);
+    let (r2, r3) = ratio(&freqs[2]);
+    let (p2, p3) = ratio(&paper::EIGEN_HZ);
+    let _ = write!(
+        cx.report,
+        "Table I's values give f₁ = {:.2} Hz, {:.0}% above the paper's {:.2} Hz; the paper's \
+         frequencies have a uniform cantilever's ratios, f₂/f₁ = {p2:.2} and f₃/f₁ = {p3:.2} \
+         (Model I calibrated here: {r2:.2}, {r3:.2}), so its calculation used a softer link than \
+         Table I lists. Once f₁ is matched, f₂ and f₃ agree with the paper's to {:.1}% and \
+         {:.1}%. The actuator (Model II) adds stiffness and mass at the root: f₁ rises to \
+         {:.2} Hz (calibrated).\n\n",
+        freqs[0][0],
+        (freqs[0][0] / paper::EIGEN_HZ[0] - 1.0) * 100.0,
+        paper::EIGEN_HZ[0],
+        (freqs[2][1] / paper::EIGEN_HZ[1] - 1.0) * 100.0,
+        (freqs[2][2] / paper::EIGEN_HZ[2] - 1.0) * 100.0,
+        freqs[3][0],
+    );
+
+    // Mode shapes (library).
+    let mut panels = Vec::new();
+    let mut check = 0.0f64;
+    for (model, fmu_freqs) in [(1, &freqs[2]), (2, &freqs[3])] {
+        let (xs, shapes) = mode_shapes(model, iz_cal, 3)?;
+        let mut params = if model == 1 {
+            Parameters::model_i()
+        } else {
+            Parameters::model_ii()
+        };
+        params.link.area_moment = iz_cal;
+        let lib = flexible_link_piezo::model::FlexibleLink::new(&params)
+            .map_err(|e| e.to_string())?
+            .initial_natural_frequencies();
+        for i in 0..3 {
+            check = check.max((lib[i] / fmu_freqs[i] - 1.0).abs());
+        }
+        let cols: Vec<&[f64]> = std::iter::once(xs.as_slice())
+            .chain(shapes.iter().map(|s| s.as_slice()))
+            .collect();
+        cx.csv(
+            &format!("modes_model{model}.csv"),
+            &["x_m", "mode1", "mode2", "mode3"],
+            &cols,
+        )?;
+        let mut panel = Panel::new(
+            format!(
+                "Model {} mode shapes (calibrated): {:.2}, {:.2}, {:.2} Hz",
+                if model == 1 { "I" } else { "II" },
+                fmu_freqs[0],
+                fmu_freqs[1],
+                fmu_freqs[2]
+            ),
+            "position from the motor axis x [m]",
+            "normalised deflection v/max|v| [-]",
+        );
+        for (j, s) in shapes.iter().enumerate() {
+            panel.series.push(Series::line(
+                format!("mode {} ({:.2} Hz)", j + 1, fmu_freqs[j]),
+                xs.iter().copied().zip(s.iter().copied()).collect(),
+                PALETTE[j],
+            ));
+        }
+        let (clamp_end, gauge) = (params.clamp.length, params.gauge_position);
+        panel.v_refs.push(Reference {
+            label: format!("clamp part ends ({clamp_end} m)"),
+            value: clamp_end,
+            color: GREY,
+        });
+        panel.v_refs.push(Reference {
+            label: format!("strain gauge ({gauge} m)"),
+            value: gauge,
+            color: PALETTE[4],
+        });
+        panel.y_range = Some((-1.1, 1.1));
+        panel.legend = SeriesLabelPosition::LowerLeft;
+        panels.push(panel);
+    }
+    cx.plot("modes.png", &panels, 1000, 900)?;
+    let check = if check == 0.0 {
+        "exactly".to_string()
+    } else {
+        format!("to {check:.1e} relative")
+    };
+    let _ = write!(
+        cx.report,
+        "![mode shapes](modes.png)\n\n\
+         Mode shapes of the calibrated set (from the library; its frequencies agree with the \
+         FMU's {check}). CSV: `modes_model1.csv`, `modes_model2.csv`.\n\n"
+    );
+    Ok(sets)
+}
