@@ -9,15 +9,11 @@
 //! MODEL is 1 (Model I) or 2 (Model II, the default). Exits non-zero on any non-OK status, and
 //! `longrun` also when RSS grows by more than 1 MiB between its first and last sample.
 
-#[path = "../tests/fmi_common/mod.rs"]
-mod fmi_common;
-
 use std::ptr::null_mut;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::vr;
-use fmi_common::*;
+use flexible_link_piezo::*;
 use fmi_sys::fmi2::*;
+use testkit::{Fmu, OK};
 
 fn check(s: fmi2Status, what: &str, f: &Fmu) {
     if s != OK {

@@ -1,13 +1,10 @@
 //! Every misuse a master can commit gives fmi2Error and a logged message naming the problem.
 
-mod fmi_common;
-
 use std::ptr::{null, null_mut};
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::{vr, GUID};
-use fmi_common::*;
+use flexible_link_piezo::*;
 use fmi_sys::fmi2::*;
+use testkit::*;
 
 #[test]
 fn calls_in_the_wrong_state_are_refused() {
@@ -265,7 +262,7 @@ fn a_diverging_step_is_an_error() {
     assert!(failed.is_some(), "the model should have diverged");
     let msgs = f.messages();
     assert!(
-        msgs.iter().any(|m| m.status == ERROR
+        msgs.iter().any(|m| m.is_error()
             && m.text.contains("fmi2DoStep")
             && (m.text.contains("tip deflection") || m.text.contains("non-finite"))),
         "{msgs:?}"
@@ -280,16 +277,17 @@ fn instantiate_refuses_a_wrong_guid_and_model_exchange() {
         .err()
         .expect("a wrong GUID is refused");
     assert!(
-        msgs.iter().any(|m| m.status == ERROR
+        msgs.iter().any(|m| m.is_error()
             && m.text.contains(GUID)
             && m.text.contains("{00000000-0000-0000-0000-000000000000}")),
         "{msgs:?}"
     );
-    let recorder = Recorder::default();
-    let functions = callbacks(&recorder);
+    let name = recorder::unique_name("me");
+    let c_name = std::ffi::CString::new(name.as_str()).unwrap();
+    let functions = recorder::callbacks();
     let c = unsafe {
         fmi2Instantiate(
-            c"me".as_ptr(),
+            c_name.as_ptr(),
             0, // fmi2ModelExchange
             std::ffi::CString::new(GUID).unwrap().as_ptr(),
             null(),
@@ -299,7 +297,7 @@ fn instantiate_refuses_a_wrong_guid_and_model_exchange() {
         )
     };
     assert!(c.is_null());
-    let msgs = recorder.messages.lock().unwrap().clone();
+    let msgs = recorder::messages(&name);
     assert!(
         msgs.iter().any(|m| m.text.contains("Co-Simulation only")),
         "{msgs:?}"
@@ -344,18 +342,35 @@ fn debug_logging_and_categories_are_honoured_and_percent_survives_printf() {
     );
     f.clear();
     assert_eq!(f.step(1e-3, 1e-3), OK);
+    // The master's C logger does not pass categories on; what tells them apart is what each
+    // logs: logCalls the bare name of each call (at fmi2OK), logEvents what happened.
     let msgs = f.messages();
-    assert!(msgs
-        .iter()
-        .any(|m| m.category == "logCalls" && m.text.contains("fmi2DoStep")));
+    assert!(msgs.iter().any(|m| m.text == "fmi2DoStep"), "{msgs:?}");
     assert!(
-        msgs.iter().all(|m| m.category == "logCalls"),
+        msgs.iter()
+            .all(|m| m.level == recorder::Level::Info && m.text.starts_with("fmi2")),
         "only logCalls enabled: {msgs:?}"
     );
     assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 0, 0, null()) }, OK);
     f.clear();
     assert_eq!(f.step(2e-3, 1e-3), OK);
     assert!(f.messages().is_empty());
+    // Only logEvents: a phase change is reported, the call itself is not.
+    let events = [c"logEvents".as_ptr()];
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(f.c, 1, 1, events.as_ptr()) },
+        OK
+    );
+    assert_eq!(unsafe { fmi2Terminate(f.c) }, OK);
+    let msgs = f.messages();
+    assert!(
+        msgs.iter().any(|m| m.text.contains("Terminated")),
+        "{msgs:?}"
+    );
+    assert!(
+        !msgs.iter().any(|m| m.text == "fmi2Terminate"),
+        "only logEvents enabled: {msgs:?}"
+    );
 }
 
 #[test]

@@ -3,14 +3,11 @@
 //! beam's first frequency: the FMU must say so with fmi2Error and a log line, never hand out a
 //! NaN or infinite output first. With stiffening the same run stays OK and bounded.
 
-mod fmi_common;
-
 use std::f64::consts::PI;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::vr;
-use fmi_common::*;
+use flexible_link_piezo::*;
 use fmi_sys::fmi2::*;
+use testkit::*;
 
 // The uniform beam of Kane, Ryan & Banerjee.
 const E: f64 = 6.8952e10; // Pa
@@ -92,7 +89,7 @@ fn krb_instance_with_clamp(stiffening: bool, clamp: f64) -> Fmu {
 
 fn outputs(f: &Fmu) -> [f64; 5] {
     let mut y = [f64::NAN; 5];
-    let s = unsafe { fmi2GetReal(f.c, OUTS.as_ptr(), OUTS.len(), y.as_mut_ptr()) };
+    let s = unsafe { fmi2GetReal(f.c, OUTPUTS.as_ptr(), OUTPUTS.len(), y.as_mut_ptr()) };
     assert_eq!(s, OK, "{:?}", f.messages());
     y
 }
@@ -114,7 +111,7 @@ fn spin_up(f: &Fmu) -> (Option<(f64, fmi2Status)>, f64) {
             return (Some((t, status)), max_tip);
         }
         let y = outputs(f);
-        for (r, x) in OUTS.iter().zip(y) {
+        for (r, x) in OUTPUTS.iter().zip(y) {
             assert!(x.is_finite(), "t = {t}: output vr {r} = {x} with fmi2OK");
         }
         let tip = y[1];
@@ -201,8 +198,7 @@ fn the_divergence_message_names_the_cause() {
     let msgs = f.messages();
     assert_eq!(status, ERROR);
     assert!(
-        msgs.iter().any(|m| m.status == ERROR
-            && m.category == "logStatusError"
+        msgs.iter().any(|m| m.is_error()
             && (m.text.contains("exceeds the link's length") || m.text.contains("diverged"))),
         "{msgs:?}"
     );

@@ -1,14 +1,11 @@
 //! Running the FMU as masters do: independent instances, variable steps, interpolated inputs,
 //! and the paper's closed loop (P control of the voltage from the strain).
 
-mod fmi_common;
-
 use std::f64::consts::PI;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::vr;
-use fmi_common::*;
+use flexible_link_piezo::*;
 use fmi_sys::fmi2::*;
+use testkit::*;
 
 /// Cycloidal profile turning the motor by `angle` in `duration`: θ̈ = (2π·angle/T²) sin(2πt/T),
 /// so θ̇(T) = 0 and θ(T) = angle.

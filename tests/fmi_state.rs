@@ -1,14 +1,11 @@
 //! FMU state: rollback continues bit-identically, serialization round-trips, and bytes that
 //! are not a state of this FMU are refused.
 
-mod fmi_common;
-
 use std::ptr::null_mut;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::vr;
-use fmi_common::*;
+use flexible_link_piezo::*;
 use fmi_sys::fmi2::*;
+use testkit::*;
 
 const H: f64 = 1e-3;
 /// Steps n..n+count with a varying input, returning the outputs' bits after every step.
@@ -19,7 +16,7 @@ fn run(f: &Fmu, n0: usize, count: usize) -> Vec<u64> {
         assert_eq!(f.set_real(vr::MOTOR_ACCELERATION, (20.0 * t).sin()), OK);
         assert_eq!(f.set_real(vr::ACTUATOR_VOLTAGE, 50.0 * (7.0 * t).cos()), OK);
         assert_eq!(f.step(t, H), OK, "{:?}", f.messages());
-        bits.extend(OUTS.iter().map(|&r| f.get_real(r).to_bits()));
+        bits.extend(OUTPUTS.iter().map(|&r| f.get_real(r).to_bits()));
     }
     bits
 }

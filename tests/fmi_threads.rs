@@ -2,15 +2,12 @@
 //! runs alone. Every instance runs its own scenario (model, stiffening, damping, piezo constant,
 //! inputs), so state shared between instances by mistake would show as a difference.
 
-mod fmi_common;
-
 use std::sync::{Arc, Barrier};
 use std::thread;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::vr;
-use fmi_common::*;
+use flexible_link_piezo::*;
 use fmi_sys::fmi2::*;
+use testkit::*;
 
 const H: f64 = 1e-3;
 const STEPS: usize = 1500;
@@ -51,8 +48,8 @@ impl Scenario {
         assert_eq!(f.set_real(vr::ACTUATOR_VOLTAGE, v), OK);
         let s = unsafe { fmi2DoStep(f.c, t, H, fmi2True as fmi2Boolean) };
         assert_eq!(s, OK, "scenario {}: {:?}", self.k, f.messages());
-        let mut y = [0.0; OUTS.len()];
-        let s = unsafe { fmi2GetReal(f.c, OUTS.as_ptr(), OUTS.len(), y.as_mut_ptr()) };
+        let mut y = [0.0; OUTPUTS.len()];
+        let s = unsafe { fmi2GetReal(f.c, OUTPUTS.as_ptr(), OUTPUTS.len(), y.as_mut_ptr()) };
         assert_eq!(s, OK);
         trace.extend(y.iter().map(|x| x.to_bits()));
     }
@@ -117,10 +114,10 @@ fn eight_instances_on_four_threads_match_their_runs_alone() {
         for (k, trace) in h.join().expect("a stepping thread panicked") {
             assert_eq!(trace.len(), reference[k].len());
             if let Some(i) = trace.iter().zip(&reference[k]).position(|(a, b)| a != b) {
-                let (step, out) = (i / OUTS.len(), i % OUTS.len());
+                let (step, out) = (i / OUTPUTS.len(), i % OUTPUTS.len());
                 panic!(
                     "scenario {k}: output vr {} at step {step} is {} threaded, {} alone",
-                    OUTS[out],
+                    OUTPUTS[out],
                     f64::from_bits(trace[i]),
                     f64::from_bits(reference[k][i])
                 );

@@ -3,11 +3,8 @@
 //! other value reference is. (The code names VRs only through the generated constants, so a
 //! VR in the code that is not in the XML does not compile.)
 
-mod fmi_common;
-
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::{vr, Causality, Start, Type, Variability, VARIABLES};
-use fmi_common::*;
+use flexible_link_piezo::*;
+use testkit::*;
 
 fn get(f: &Fmu, ty: Type, r: u32) -> (i32, Start) {
     unsafe {

@@ -1,22 +1,22 @@
 //! Replays every committed fuzz corpus file (fuzz/corpus/<target>/) through the same harness
-//! the cargo-fuzz targets run (tests/fuzz_harness/mod.rs), under plain `cargo test`: no nightly,
-//! no libFuzzer. A file that makes the harness panic names itself in the failure.
+//! the cargo-fuzz targets run (`testkit::fuzz`), under plain `cargo test`: no nightly, no
+//! libFuzzer. A file that makes the harness panic names itself in the failure.
 //!
 //! `cargo test --test fuzz_regression -- --ignored write_seeds` rewrites the seed sets in
 //! fuzz/seeds/<target>/ (the starting points of a campaign; scripts in fuzz/README.md).
-
-mod fmi_common;
-mod fuzz_harness;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 use std::ptr::null_mut;
 
-use flexible_link_piezo::fmi::functions::*;
-use flexible_link_piezo::fmi::vr;
-use fmi_common::*;
+use flexible_link_piezo::*;
 use fmi_sys::fmi2::*;
-use fuzz_harness::{call_sequence, deserialize_state, state_header};
+use testkit::fuzz::{
+    call_sequence, deserialize_state, encode_ops, run_ops, Integer, Master, Op, Real, Slot,
+    StepPoint, StepSize, Vr,
+};
+use testkit::state_format::{self, header_len};
+use testkit::*;
 
 fn files(dir: &Path) -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -75,14 +75,14 @@ fn call_sequence_corpus() {
 /// a logger that drops messages: every refusal then lacks its log line.
 #[test]
 fn harness_rejects_a_refusal_without_a_log_line() {
-    // 0x1f % 32 = 31: get the outputs of a fresh instance (refused before initialisation,
-    // with a log line): the harness accepts that.
-    call_sequence(&[31]);
-    // The same input with the recorder's messages swallowed must fail the harness's check.
+    // The outputs of a fresh instance are refused before initialisation, with a log line: the
+    // harness accepts that.
+    run_ops(&[Op::GetOutputs(Slot::First)]);
+    // The same with the recorder's messages swallowed must fail the harness's check.
     let r = catch_unwind(|| {
-        let mut m = fuzz_harness::Master::new();
-        m.instantiate(0, 4, false);
-        m.drop_log_for_test(0);
+        let mut m = Master::new();
+        m.instantiate_valid(0);
+        m.drop_log_for_test(Slot::First);
         m.get_outputs(0);
         m.finish();
     });
@@ -168,15 +168,17 @@ fn parameters_the_eigen_analysis_cannot_handle_are_refused() {
 /// the link (what fmi2DoStep already refused to step into).
 #[test]
 fn states_with_non_finite_or_unreachable_values_are_refused() {
-    use flexible_link_piezo::fmi::state;
     let f = Fmu::initialized();
     assert_eq!(f.set_real(vr::MOTOR_ACCELERATION, 30.0), OK);
     for k in 0..5 {
         assert_eq!(f.step(k as f64 * 1e-3, 1e-3), OK);
     }
-    let good = state::deserialize(&serialized(&f)).expect("the FMU's own state");
+    let bytes = serialized(&f);
+    let good = state_format::decode(&bytes).expect("the FMU's own state");
+    // The independent reading is faithful: written again, it is the FMU's bytes.
+    assert_eq!(state_format::encode(&good), bytes);
     let before = f.get_real(vr::STRAIN);
-    type Spoil = fn(&mut state::Snapshot);
+    type Spoil = fn(&mut state_format::SerializedState);
     let bad: [(&str, Spoil); 6] = [
         ("NaN q", |s| s.link.as_mut().unwrap().q[0] = f64::NAN),
         ("inf q_dot", |s| {
@@ -190,7 +192,7 @@ fn states_with_non_finite_or_unreachable_values_are_refused() {
     for (what, spoil) in bad {
         let mut s = good.clone();
         spoil(&mut s);
-        let bytes = state::serialize(&s);
+        let bytes = state_format::encode(&s);
         let mut st: fmi2FMUstate = null_mut();
         let status =
             unsafe { fmi2DeSerializeFMUstate(f.c, bytes.as_ptr().cast(), bytes.len(), &mut st) };
@@ -236,6 +238,32 @@ fn tunable_parameters_that_overflow_the_outputs_are_refused() {
         }
         assert_eq!(f.get_real(vr::STRAIN).to_bits(), before.to_bits());
     }
+}
+
+/// The two call sequences that found defects (fuzz/corpus/call_sequence/regress-*), written as
+/// operations through the harness: θ̈ ≠ 0 then a step of 5e153 s (it hung), and
+/// link_thickness = f64::MAX after initialisation (the strain became NaN with fmi2OK).
+#[test]
+fn the_call_sequences_that_found_defects_pass_the_harness() {
+    use Slot::First as A;
+    let start = std::time::Instant::now();
+    run_ops(&[
+        Op::Initialize(A),
+        Op::SetReal(A, vec![(var(vr::MOTOR_ACCELERATION), real(0.111))]),
+        step_now(A, StepSize::Raw(5e153)),
+        step_now(A, StepSize::Usual(0)),
+    ]);
+    assert!(start.elapsed().as_secs_f64() < 5.0, "{:?}", start.elapsed());
+    run_ops(&[
+        Op::Initialize(A),
+        Op::SetReal(A, vec![(var(vr::LINK_THICKNESS), real(f64::MAX))]),
+        Op::Run {
+            slot: A,
+            steps: 3,
+            amplitude: real(10.0),
+        },
+        Op::GetReal(A, vec![var(vr::STRAIN)]),
+    ]);
 }
 
 /// Live heap bytes allocated by this thread (a counting allocator, for the leak test below;
@@ -378,7 +406,7 @@ fn write_seeds() {
         .join("seeds");
     let dir = root.join("deserialize_state");
     std::fs::create_dir_all(&dir).unwrap();
-    let header_len = state_header(&[]).len();
+    let header_len = header_len();
     for (i, s) in state_seeds().iter().enumerate() {
         let mode = (i % 8) as u8 & !1; // bits 1..3: model I/II, stiffening, logging
         let mut raw = vec![mode];
@@ -392,48 +420,170 @@ fn write_seeds() {
 
     let dir = root.join("call_sequence");
     std::fs::create_dir_all(&dir).unwrap();
-    // Opcodes (fuzz_harness::Master::op): 0 instantiate, 2 setup, 3/4 enter/exit init,
-    // 5 set real, 7 get real, 8 set integer, 10 set boolean, 12 step, 16 get state,
-    // 17 set state, 18 free state, 19 round trip, 20 deserialize bytes, 21 reset,
-    // 22 terminate, 23 input derivative, 28 initialise, 29 run steps; +128 = second instance.
-    let seeds: [(&str, &[u8]); 8] = [
-        ("init-run", &[28, 29, 15, 3, 31]),
+    for (name, ops) in call_sequence_seeds() {
+        std::fs::write(dir.join(name), encode_ops(&ops)).unwrap();
+    }
+}
+
+/// The value reference `r` as the description's variable it is.
+fn var(r: u32) -> Vr {
+    let i = VARIABLES
+        .iter()
+        .position(|v| v.vr == r)
+        .expect("a described vr");
+    Vr::Described(i as u8)
+}
+
+/// `x` as one of the interesting Reals.
+fn real(x: f64) -> Real {
+    let i = Real::TABLE.iter().position(|t| t.to_bits() == x.to_bits());
+    Real::Interesting(i.expect("a tabled value") as u8)
+}
+
+/// fmi2DoStep at the FMU's time.
+fn step_now(slot: Slot, h: StepSize) -> Op {
+    Op::DoStep {
+        slot,
+        at: StepPoint::Now,
+        h,
+        no_set_prior: true,
+    }
+}
+
+/// Short call sequences a campaign starts from: the usual lifecycle, rollback, two instances,
+/// Model I, absurd steps, non-finite inputs and a spin-up to divergence.
+fn call_sequence_seeds() -> Vec<(&'static str, Vec<Op>)> {
+    use Slot::{First as A, Second as B};
+    let run = |slot, steps, amplitude| Op::Run {
+        slot,
+        steps,
+        amplitude: real(amplitude),
+    };
+    let ms = StepSize::Usual(0);
+    vec![
+        (
+            "init-run",
+            vec![Op::Initialize(A), run(A, 15, 1.0), Op::GetOutputs(A)],
+        ),
         (
             "state-rollback",
-            &[28, 29, 8, 3, 16, 0, 29, 8, 3, 17, 0, 29, 4, 3, 19, 0, 18, 0],
-        ),
-        (
-            "two-instances",
-            &[28, 156, 29, 8, 3, 157, 8, 5, 16, 0, 145, 0, 17, 0, 1, 129],
-        ),
-        (
-            "params-model-i",
-            &[8, 0, 8, 0, 10, 16, 2, 28, 29, 15, 5, 22, 31, 21, 28],
-        ),
-        (
-            "bad-steps",
-            &[
-                28, 12, 3, 8, 12, 3, 9, 12, 3, 10, 12, 3, 11, 12, 0, 8, 12, 2, 0,
+            vec![
+                Op::Initialize(A),
+                run(A, 8, 1.0),
+                Op::GetState(A, Some(0)),
+                run(A, 8, 1.0),
+                Op::SetState(A, 0),
+                run(A, 4, 1.0),
+                Op::RoundTrip(A, 0),
+                Op::FreeState(A, 0),
             ],
         ),
         (
+            "two-instances",
+            vec![
+                Op::Initialize(A),
+                Op::Initialize(B),
+                run(A, 8, 1.0),
+                run(B, 8, 10.0),
+                Op::GetState(A, Some(0)),
+                Op::SetState(B, 0),
+                Op::SetState(A, 0),
+                Op::FreeInstance {
+                    slot: A,
+                    leave_states: true,
+                },
+            ],
+        ),
+        (
+            "params-model-i",
+            vec![
+                Op::SetInteger(A, vec![(var(vr::MODEL), Integer::Usual(0))]),
+                Op::SetBoolean(A, var(vr::GEOMETRIC_STIFFENING), 1),
+                Op::Initialize(A),
+                run(A, 15, 10.0),
+                Op::Terminate(A),
+                Op::GetOutputs(A),
+                Op::Reset(A),
+                Op::Initialize(A),
+            ],
+        ),
+        (
+            "bad-steps",
+            [8, 9, 10, 11]
+                .map(|i| step_now(A, StepSize::Usual(i)))
+                .into_iter()
+                .chain([
+                    Op::Initialize(A),
+                    Op::DoStep {
+                        slot: A,
+                        at: StepPoint::At(real(-1e300)),
+                        h: StepSize::Usual(8),
+                        no_set_prior: false,
+                    },
+                    step_now(A, StepSize::Raw(5e153)),
+                ])
+                .collect(),
+        ),
+        (
             "nan-inputs",
-            &[
-                28, 5, 0, 0, 8, 5, 0, 1, 9, 23, 0, 0, 3, 23, 1, 0, 9, 12, 3, 0,
+            vec![
+                Op::Initialize(A),
+                Op::SetReal(A, vec![(var(vr::MOTOR_ACCELERATION), real(f64::NAN))]),
+                Op::SetReal(A, vec![(var(vr::ACTUATOR_VOLTAGE), real(f64::INFINITY))]),
+                Op::SetInputDerivative {
+                    slot: A,
+                    vr: var(vr::MOTOR_ACCELERATION),
+                    order: Integer::Usual(0),
+                    value: real(1.0),
+                },
+                Op::SetInputDerivative {
+                    slot: A,
+                    vr: var(vr::ACTUATOR_VOLTAGE),
+                    order: Integer::Usual(0),
+                    value: real(f64::NAN),
+                },
+                step_now(A, ms),
             ],
         ),
         (
             "spin-divergence",
-            &[28, 5, 0, 0, 6, 29, 15, 5, 29, 15, 5, 16, 0, 12, 3, 0],
+            vec![
+                Op::Initialize(A),
+                Op::SetReal(A, vec![(var(vr::MOTOR_ACCELERATION), real(-250.0))]),
+                run(A, 15, 10.0),
+                run(A, 15, 10.0),
+                Op::GetState(A, Some(0)),
+                step_now(A, ms),
+            ],
         ),
         (
             "lifecycle",
-            &[
-                0, 4, 2, 0, 5, 1, 3, 4, 22, 21, 3, 4, 29, 4, 3, 1, 0, 2, 0, 0,
+            vec![
+                Op::Instantiate {
+                    slot: A,
+                    arguments: testkit::fuzz::InstanceArguments::Valid,
+                    resources: testkit::fuzz::ResourceLocation::FileUri,
+                    logging_on: true,
+                },
+                Op::SetupExperiment {
+                    slot: A,
+                    tolerance: real(1.0),
+                    start: real(0.0),
+                    stop_defined: true,
+                    stop: real(10.0),
+                },
+                Op::ExitInitializationMode(A),
+                Op::Terminate(A),
+                Op::Reset(A),
+                Op::EnterInitializationMode(A),
+                Op::ExitInitializationMode(A),
+                run(A, 4, 1.0),
+                Op::FreeInstance {
+                    slot: A,
+                    leave_states: false,
+                },
+                Op::Initialize(A),
             ],
         ),
-    ];
-    for (name, bytes) in seeds {
-        std::fs::write(dir.join(name), bytes).unwrap();
-    }
+    ]
 }

@@ -1,8 +1,17 @@
 //! Eigen analysis against closed-form Euler–Bernoulli solutions and the paper's figures.
 
-mod common;
-use common::*;
 use flexible_link_piezo::model::*;
+use testkit::physics::uniform_beam;
+
+/// The link of Table I as a uniform beam's section.
+fn table_i_link() -> Section {
+    params::TABLE_I_LINK
+}
+
+/// √(EI/(ρS L⁴)): ω = λ · this.
+fn frequency_scale(s: &Section) -> f64 {
+    (s.bending_stiffness() / (s.mass_per_length() * s.length.powi(4))).sqrt()
+}
 
 const BETA_L: [f64; 4] = [1.875104, 4.694091, 7.854757, 10.995541];
 

@@ -2,11 +2,26 @@
 //! energy-exact where the physics is, exact motor kinematics, and in agreement with an
 //! independent full-order Newmark integration.
 
-mod common;
-use common::*;
 use flexible_link_piezo::model::*;
 use nalgebra::DVector;
 use std::f64::consts::FRAC_PI_2;
+use testkit::physics::{run, uniform_beam};
+
+/// The Kane–Ryan–Banerjee spin-up beam (J. Guidance 10(2), 1987), length `length`.
+fn kane_beam(length: f64) -> Section {
+    Section {
+        length,
+        youngs_modulus: 6.8952e10,
+        area: 7.2968e-5,
+        area_moment: 8.2189e-9,
+        density: 2766.67,
+    }
+}
+
+/// The largest magnitude in `xs`.
+fn peak(xs: &[f64]) -> f64 {
+    xs.iter().fold(0.0_f64, |m, x| m.max(x.abs()))
+}
 
 /// The paper's literal move: π/2 in 2.05 s.
 const PAPER_MOVE: motion::CycloidalMove = motion::CycloidalMove {

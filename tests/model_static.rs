@@ -1,9 +1,8 @@
 //! Static truths reached through the time integrator: loads held until the damped response
 //! settles, against closed-form beam theory.
 
-mod common;
-use common::*;
 use flexible_link_piezo::model::*;
+use testkit::physics::run;
 
 /// Strain at x_s of a cantilever link (from the clamp part's end to L) under the hub-acceleration
 /// load q(x) = −θ̈ ρS x: the moment is statically determinate, M(x_s) = ∫ q(s)(s − x_s) ds over

@@ -24,9 +24,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiInstance};
 use std::path::{Path, PathBuf};
-
-mod packed_common;
-use packed_common::packed_fmu;
+use testkit::packed::packed_fmu;
 
 const MODEL: &str = "FlexibleLinkPiezo";
 

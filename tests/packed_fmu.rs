@@ -10,12 +10,10 @@
 #[path = "../fmu/src/demo/master.rs"]
 mod master;
 
-mod packed_common;
-
 use flexible_link_piezo::model::motion::CycloidalMove;
 use master::{Fmu, Value};
-use packed_common::{packed_fmu, workspace_dir};
 use std::ffi::CStr;
+use testkit::packed::{packed_fmu, workspace_dir};
 
 const KP: f64 = 600.0; // N·m per unit strain (the paper's gain)
 const D1: f64 = 1e-3; // N·m/V, the FMU's default piezo_constant

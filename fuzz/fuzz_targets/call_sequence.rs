@@ -1,9 +1,5 @@
-//! Fuzz target `call_sequence`: see tests/fuzz_harness/mod.rs, which tests/fuzz_regression.rs also runs.
+//! Fuzz target `call_sequence`: a sequence of FMI calls (`testkit::fuzz::Op`, decoded with
+//! `arbitrary`), checked as `testkit::fuzz` describes; tests/fuzz_regression.rs replays the corpus.
 #![no_main]
 
-#[path = "../../tests/fmi_common/mod.rs"]
-mod fmi_common;
-#[path = "../../tests/fuzz_harness/mod.rs"]
-mod fuzz_harness;
-
-libfuzzer_sys::fuzz_target!(|data: &[u8]| fuzz_harness::call_sequence(data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| testkit::fuzz::call_sequence(data));

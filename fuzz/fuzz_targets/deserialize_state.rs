@@ -1,9 +1,5 @@
-//! Fuzz target `deserialize_state`: see tests/fuzz_harness/mod.rs, which tests/fuzz_regression.rs also runs.
+//! Fuzz target `deserialize_state`: bytes as a serialized FMU state (`testkit::fuzz::
+//! deserialize_state`); tests/fuzz_regression.rs replays the corpus.
 #![no_main]
 
-#[path = "../../tests/fmi_common/mod.rs"]
-mod fmi_common;
-#[path = "../../tests/fuzz_harness/mod.rs"]
-mod fuzz_harness;
-
-libfuzzer_sys::fuzz_target!(|data: &[u8]| fuzz_harness::deserialize_state(data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| testkit::fuzz::deserialize_state(data));

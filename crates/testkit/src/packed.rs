@@ -1,15 +1,23 @@
-//! The packed FMU for the tests that use it as a master would: (re)built once per test process
-//! with `cargo run --release -p fmu -- build` (which also writes the cross-check files beside it),
-//! so no test runs a stale archive; `FLEXIBLE_LINK_PIEZO_FMU` names a given `.fmu` instead.
-#![allow(dead_code)]
+//! The packed FMU, for the tests that load it as a master would: (re)built once per test
+//! process with `cargo run --release -p fmu -- build` (which also writes the cross-check files
+//! beside it), so no test runs a stale archive; `FLEXIBLE_LINK_PIEZO_FMU` names a given `.fmu`
+//! instead.
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+/// The workspace root (the plant crate's directory).
 pub fn workspace_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    let testkit = Path::new(env!("CARGO_MANIFEST_DIR"));
+    testkit
+        .ancestors()
+        .nth(2)
+        .expect("crates/testkit lies two levels below the workspace root")
+        .to_path_buf()
 }
 
+/// Cargo's target directory: `CARGO_TARGET_DIR` (relative to the workspace root if
+/// relative), else `target/` in the workspace.
 pub fn target_dir() -> PathBuf {
     match std::env::var_os("CARGO_TARGET_DIR") {
         Some(d) if !d.is_empty() => {
@@ -24,6 +32,10 @@ pub fn target_dir() -> PathBuf {
     }
 }
 
+/// The path of `FlexibleLinkPiezo.fmu`, built on the first call.
+///
+/// # Panics
+/// If cargo cannot be run, the build fails or it wrote no archive.
 pub fn packed_fmu() -> &'static Path {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {

@@ -1,0 +1,19 @@
+//! Test support for FlexibleLinkPiezo, shared by the integration tests, the memory-check
+//! example and the fuzz targets (one copy of each helper, no `#[path]` includes).
+//!
+//! - [`recorder`]: the master's logger (fmi-sys's variadic C callback) and what it recorded;
+//! - [`master`]: an in-process master over the plant crate's exported `fmi2…` functions;
+//! - [`fuzz`]: the fuzz operations (decoded with `arbitrary`), their executor and checks;
+//! - [`state_format`]: the serialized FMU state, read and written independently of the FMU;
+//! - [`packed`]: the packed `.fmu` built with `cargo fmu build`, and cargo's target directory;
+//! - [`physics`]: helpers of the model tests.
+
+pub mod fuzz;
+pub mod master;
+pub mod packed;
+pub mod physics;
+pub mod recorder;
+pub mod state_format;
+
+pub use master::{Fmu, ERROR, OK, OUTPUTS};
+pub use recorder::Message;
