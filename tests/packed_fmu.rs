@@ -6,13 +6,11 @@
 //! The FMU is (re)built first with `cargo run --release -p fmu -- build`, so the test never runs
 //! a stale archive; set `FLEXIBLE_LINK_PIEZO_FMU` to test a given `.fmu` instead.
 
-mod packed_common;
-
 use flexible_link_piezo::model::motion::CycloidalMove;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
-use packed_common::{packed_fmu, workspace_dir};
+use testkit::packed::{packed_fmu, workspace_dir};
 use std::io::{Read, Write};
 use std::sync::Mutex;
 
