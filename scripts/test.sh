@@ -31,6 +31,7 @@ if [[ ! -f "$stamp" || "$(cat "$stamp")" != "$want" ]]; then
     "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r "$REQUIREMENTS"
     echo "$want" >"$stamp"
 fi
+"$VENV/bin/python" -m pip install --quiet --disable-pip-version-check ./python
 
 # ---- fmi-sim, the second FMI master of tests/python/test_other_masters.py --------------------
 # Pinned; cargo skips the install when this version is there. Built unoptimised (--debug): it

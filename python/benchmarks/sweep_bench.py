@@ -1,0 +1,90 @@
+"""Throughput of flexlink_piezo sweeps: a plain loop against dask.distributed workers.
+
+    python python/benchmarks/sweep_bench.py [--fmu PATH] [--runs 8] [--repeats 3] [--stop-time 30]
+
+Each run is a 30 s closed loop (P control, a cycloidal 90° move in 0.5 s, 1 ms steps). Prints,
+as medians over the repeats: runs per second of the plain loop (one instance in this process,
+fmi2Reset between runs), of a LocalCluster of 1 and of 2 single-threaded worker processes, the
+2-worker speed-up over the loop, and the Dask path's per-run overhead (1 worker against the
+loop, cluster start-up excluded and reported apart). Not a test: the figures depend on the
+machine and on what else runs on it, so the load average is printed beside them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+
+import flexlink_piezo as fl
+from flexlink_piezo.sweep import run_points
+
+
+def load() -> str:
+    """The 1-, 5- and 15-minute load averages."""
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+def main() -> None:
+    """Runs the benchmark and prints its figures."""
+    from distributed import Client, LocalCluster
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--fmu", default=None, help="the plant FMU (default as flexlink_piezo.run)")
+    ap.add_argument("--runs", type=int, default=8, help="points per timed sweep")
+    ap.add_argument("--repeats", type=int, default=3, help="timed sweeps per configuration")
+    ap.add_argument("--stop-time", type=float, default=30.0, help="length of each run [s]")
+    args = ap.parse_args()
+
+    scenario = fl.Scenario(stop_time=args.stop_time, move_duration=0.5)
+    grid = {"Kp": [200.0 * (i + 1) for i in range(args.runs)]}
+    points = fl.grid_points(grid).to_dict("records")
+    print(f"{args.runs} runs of {args.stop_time:g} s (P control, 1 ms steps) per sweep, "
+          f"{args.repeats} repeats; {os.cpu_count()} cores; load before: {load()}")
+
+    plant = fl.Plant(args.fmu)
+    run_points(plant, points[:1], scenario, fl.METRICS)  # warm: library loaded, caches filled
+    loop = []
+    for _ in range(args.repeats):
+        t0 = time.perf_counter()
+        run_points(plant, points, scenario, fl.METRICS)
+        loop.append(time.perf_counter() - t0)
+    plant.close()
+
+    timings = {}
+    for workers in (1, 2):
+        t0 = time.perf_counter()
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None)
+        client = Client(cluster)
+        started = time.perf_counter() - t0
+        # A first sweep unpacks the FMU on each worker and imports everything: not timed.
+        fl.sweep(grid, client=client, fmu=plant.path, scenario=scenario, chunk_size=1)
+        times = []
+        for _ in range(args.repeats):
+            t0 = time.perf_counter()
+            # One point per task: both workers busy to the end, the most per-task overhead.
+            fl.sweep(grid, client=client, fmu=plant.path, scenario=scenario, chunk_size=1)
+            times.append(time.perf_counter() - t0)
+        client.close()
+        cluster.close()
+        timings[workers] = (times, started)
+
+    def rate(times):
+        return args.runs / statistics.median(times)
+
+    print(f"plain loop:          {rate(loop):6.3f} runs/s  (median of {loop})")
+    for w, (times, started) in timings.items():
+        print(f"dask, {w} worker(s):   {rate(times):6.3f} runs/s  (median of {times}; "
+              f"cluster start {started:.1f} s)")
+    speedup = rate(timings[2][0]) / rate(loop)
+    overhead = statistics.median(timings[1][0]) / statistics.median(loop) - 1.0
+    print(f"speed-up, 2 workers over the plain loop: {speedup:.2f}x (target >= 1.7)")
+    print(f"Dask per-run overhead, 1 worker against the loop: {overhead * 100:+.1f} % "
+          f"(target <= 10 %)")
+    print(f"load after: {load()}")
+
+
+if __name__ == "__main__":
+    main()

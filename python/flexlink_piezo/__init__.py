@@ -1,0 +1,68 @@
+"""Parameter studies of the FlexibleLinkPiezo FMU with fmpy, serially or on dask.distributed.
+
+* `run`: one closed-loop simulation of the packed plant FMU, as a pandas DataFrame.
+* `metrics`: peak strain, 2 % settling, residual RMS, voltage and saturation of a run.
+* `sweep`: a grid of points on a dask.distributed cluster, results as a DataFrame (and Parquet).
+"""
+
+from __future__ import annotations
+
+from .control import PController
+from .metrics import METRICS, metrics
+from .moves import BangBangMove, CycloidalMove, make_move
+from .plant import COLUMNS, Plant, PlantInstance, SimulationError, default_fmu
+from .scenario import SCENARIO_KEYS, Scenario
+from .sweep import grid_points, run_points, sweep, sweep_serial
+
+__all__ = [
+    "BangBangMove",
+    "COLUMNS",
+    "CycloidalMove",
+    "METRICS",
+    "PController",
+    "Plant",
+    "PlantInstance",
+    "SCENARIO_KEYS",
+    "Scenario",
+    "SimulationError",
+    "default_fmu",
+    "grid_points",
+    "make_move",
+    "metrics",
+    "run",
+    "run_points",
+    "sweep",
+    "sweep_serial",
+]
+
+
+def run(
+    fmu=None,
+    parameters: dict | None = None,
+    stop_time: float = 5.0,
+    step: float = 1e-3,
+    move=None,
+    controller=None,
+):
+    """One simulation of the plant FMU from t = 0 to `stop_time`, stepped every `step` seconds.
+
+    `fmu`: a path to FlexibleLinkPiezo.fmu (default `default_fmu()`) or an unpacked `Plant`.
+    `parameters`: start values by their modelDescription names. `move`: a `CycloidalMove`,
+    `BangBangMove` or any object with `acceleration_over(t0, t1)`; None keeps the hub still.
+    `controller`: a `PController`, a number (its Kp) or None for open loop.
+
+    Returns a DataFrame with one row per communication point: time, strain, tip_deflection,
+    actuator_voltage (what the driver applied over the step ending there), voltage_request (what
+    the controller asked), motor_angle and motor_acceleration (the θ̈ held over that step).
+    Raises `SimulationError` with the FMU's message when it refuses a value or a step.
+    """
+    if isinstance(controller, (int, float)):
+        controller = PController(kp=float(controller))
+    own = not isinstance(fmu, Plant)
+    plant = Plant(fmu) if own else fmu
+    try:
+        with plant.instance() as inst:
+            return inst.simulate(parameters, stop_time, step, move, controller)
+    finally:
+        if own:
+            plant.close()
