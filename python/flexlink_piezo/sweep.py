@@ -66,6 +66,8 @@ def _run_one(inst, point: dict, scenario: Scenario, wanted: list[str]) -> dict:
         row["error"] = ""
     except (SimulationError, ValueError) as e:
         row["error"] = str(e)
+    except Exception as e:  # noqa: BLE001 - one bad point must not sink the chunk
+        row["error"] = f"{type(e).__name__}: {e}"
     return row
 
 
@@ -151,6 +153,7 @@ def sweep(
     records = points.to_dict("records")
 
     cluster = None
+    own_client = client is None or isinstance(client, str)
     if client is None:
         cluster = LocalCluster(
             n_workers=os.cpu_count() or 1,
@@ -189,8 +192,9 @@ def sweep(
             if bar is not None:
                 bar.close()
     finally:
-        if cluster is not None:
+        if own_client:
             client.close()
+        if cluster is not None:
             cluster.close()
     rows = [row for chunk in results for row in chunk]
     table = pd.concat([points, pd.DataFrame(rows, columns=wanted + ["error"])], axis=1)

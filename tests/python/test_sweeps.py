@@ -92,15 +92,31 @@ def test_metrics_of_signals_with_known_answers():
     assert math.isnan(m["settling_time"]) and math.isnan(m["residual_rms_strain"])
 
 
-def _demo_dir():
-    """The output of `cargo fmu demo` (run here if target/demo has no report)."""
+@pytest.fixture(scope="module")
+def demo_dir(fmu_file, tmp_path_factory):
+    """The output of `cargo fmu demo`: target/demo if it is newer than the FMU, else a fresh
+    run of the demo on this FMU (about a minute)."""
     out = _target_dir() / "demo"
-    if not (out / "report.md").is_file():
-        if os.environ.get("FLEXLINK_SKIP_DEMO"):
-            pytest.skip("no target/demo/report.md and FLEXLINK_SKIP_DEMO is set")
-        subprocess.run(["cargo", "fmu", "demo", "--out", str(out)], cwd=REPO, check=True,
-                       stdout=subprocess.DEVNULL)
+    report = out / "report.md"
+    if report.is_file() and report.stat().st_mtime > fmu_file.stat().st_mtime:
+        return out
+    if os.environ.get("FLEXLINK_SKIP_DEMO"):
+        pytest.skip("no up-to-date target/demo/report.md and FLEXLINK_SKIP_DEMO is set")
+    out = tmp_path_factory.mktemp("demo")
+    subprocess.run(["cargo", "fmu", "demo", "--fmu", str(fmu_file), "--out", str(out)],
+                   cwd=REPO, check=True, stdout=subprocess.DEVNULL)
     return out
+
+
+def _duration_from_first_sample(a1, angle, h=1e-3):
+    """The cycloid's T from θ̈ held over the first step, (2πΘ/T²) sin(πh/T) — the demo's
+    mid-step value, written at full precision — by bisection (it falls as T grows)."""
+    f = lambda T: 2 * math.pi * angle / T**2 * math.sin(math.pi * h / T)  # noqa: E731
+    lo, hi = 0.01, 10.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if f(mid) > a1 else (lo, mid)
+    return 0.5 * (lo + hi)
 
 
 def _report_row(report, cells_re):
@@ -109,8 +125,8 @@ def _report_row(report, cells_re):
     return [c.strip() for c in m.group(0).strip("|").split("|")]
 
 
-def test_metrics_on_the_demos_traces_give_its_report(fmu_file):
-    out = _demo_dir()
+def test_metrics_on_the_demos_traces_give_its_report(fmu_file, demo_dir):
+    out = demo_dir
     report = (out / "report.md").read_text()
     # Study 3: profile B's uncontrolled peak, over its CSV (the move and 3 s after).
     row = _report_row(report, r"B\s*\|\s*calibrated")
@@ -134,14 +150,18 @@ def test_metrics_on_the_demos_traces_give_its_report(fmu_file):
     # Settling needs the whole 60 s run the CSVs cut short: rerun it here with the demo's
     # mid-step θ̈ (the run reproduces the demo's strain sample for sample), then compare.
     row = _report_row(report, r"calibrated\s*\|\s*none")
-    iz = float(re.search(r"Iz = ([0-9.]+e-12) m", report).group(1))
+    # The report prints the calibrated Iz to 7 digits and T to 4: T comes back exactly from the
+    # first θ̈ sample; Iz's rounding (≤ 5e-7 relative) moves the strain by about as much.
+    iz = float(re.search(r"\*\*calibrated\*\*[^\n]*?Iz = ([0-9.]+e-12) m", report).group(1))
+    t_exact = _duration_from_first_sample(move["motor_acceleration_rad_s2"][1], math.pi / 2)
+    assert t_exact == pytest.approx(t_move, abs=5e-5)
     run = fl.run(fmu=fmu_file, parameters={"link_area_moment": iz}, stop_time=60.0,
-                 move=fl.CycloidalMove(math.pi / 2, t_move, hold="midpoint"))
+                 move=fl.CycloidalMove(math.pi / 2, t_exact, hold="midpoint"))
     shown = pd.read_csv(out / "control_one_sided_kp600.csv")["strain_uncontrolled"].to_numpy()
     peak = np.max(np.abs(shown))
     np.testing.assert_allclose(run["strain"].to_numpy()[: len(shown)], shown, rtol=0,
-                               atol=1e-6 * peak)
-    assert f"{fl.metrics(run, move_end=t_move)['settling_time']:.2f}" == row[5]
+                               atol=1e-5 * peak)
+    assert f"{fl.metrics(run, move_end=t_exact)['settling_time']:.2f}" == row[5]
 
 
 # ---------------------------------------------------------------- sweeps
