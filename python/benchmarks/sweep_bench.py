@@ -8,6 +8,11 @@ fmi2Reset between runs), of a LocalCluster of 1 and of 2 single-threaded worker 
 2-worker speed-up over the loop, and the Dask path's per-run overhead (1 worker against the
 loop, cluster start-up excluded and reported apart). Not a test: the figures depend on the
 machine and on what else runs on it, so the load average is printed beside them.
+
+Wall-clock figures on a loaded machine measure the share of the cores this benchmark got as much
+as its own cost, so it also prints CPU seconds per run: of this process for the loop, of this
+process (client and scheduler) plus every worker process for the Dask path. Their ratio is the
+Dask path's overhead in work done, which other processes' load does not change.
 """
 
 from __future__ import annotations
@@ -16,6 +21,8 @@ import argparse
 import os
 import statistics
 import time
+
+import psutil
 
 import flexlink_piezo as fl
 from flexlink_piezo.sweep import run_points
@@ -45,11 +52,12 @@ def main() -> None:
 
     plant = fl.Plant(args.fmu)
     run_points(plant, points[:1], scenario, fl.METRICS)  # warm: library loaded, caches filled
-    loop = []
+    loop, loop_cpu = [], []
     for _ in range(args.repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         run_points(plant, points, scenario, fl.METRICS)
         loop.append(time.perf_counter() - t0)
+        loop_cpu.append(time.process_time() - c0)
     plant.close()
 
     timings = {}
@@ -61,28 +69,43 @@ def main() -> None:
         started = time.perf_counter() - t0
         # A first sweep unpacks the FMU on each worker and imports everything: not timed.
         fl.sweep(grid, client=client, fmu=plant.path, scenario=scenario, chunk_size=1)
-        times = []
+        procs = [psutil.Process(pid) for pid in client.run(os.getpid).values()]
+
+        def cpu():
+            return time.process_time() + sum(sum(p.cpu_times()[:2]) for p in procs)
+
+        times, cpus = [], []
         for _ in range(args.repeats):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), cpu()
             # One point per task: both workers busy to the end, the most per-task overhead.
             fl.sweep(grid, client=client, fmu=plant.path, scenario=scenario, chunk_size=1)
             times.append(time.perf_counter() - t0)
+            cpus.append(cpu() - c0)
         client.close()
         cluster.close()
-        timings[workers] = (times, started)
+        timings[workers] = (times, started, cpus)
 
     def rate(times):
         return args.runs / statistics.median(times)
 
-    print(f"plain loop:          {rate(loop):6.3f} runs/s  (median of {loop})")
-    for w, (times, started) in timings.items():
-        print(f"dask, {w} worker(s):   {rate(times):6.3f} runs/s  (median of {times}; "
-              f"cluster start {started:.1f} s)")
+    def fmt(xs):
+        return "[" + ", ".join(f"{x:.2f}" for x in xs) + "]"
+
+    def per_run(cpus):
+        return statistics.median(cpus) / args.runs
+
+    print(f"plain loop:          {rate(loop):6.3f} runs/s  (median of {fmt(loop)} s), "
+          f"{per_run(loop_cpu):.3f} CPU s/run")
+    for w, (times, started, cpus) in timings.items():
+        print(f"dask, {w} worker(s):   {rate(times):6.3f} runs/s  (median of {fmt(times)} s), "
+              f"{per_run(cpus):.3f} CPU s/run; cluster start {started:.1f} s")
     speedup = rate(timings[2][0]) / rate(loop)
     overhead = statistics.median(timings[1][0]) / statistics.median(loop) - 1.0
     print(f"speed-up, 2 workers over the plain loop: {speedup:.2f}x (target >= 1.7)")
-    print(f"Dask per-run overhead, 1 worker against the loop: {overhead * 100:+.1f} % "
-          f"(target <= 10 %)")
+    print(f"Dask per-run overhead, 1 worker against the loop: {overhead * 100:+.1f} % wall "
+          f"(target <= 10 %), {(per_run(timings[1][2]) / per_run(loop_cpu) - 1) * 100:+.1f} % CPU "
+          f"(1 worker), {(per_run(timings[2][2]) / per_run(loop_cpu) - 1) * 100:+.1f} % CPU "
+          f"(2 workers)")
     print(f"load after: {load()}")
 
 

@@ -75,22 +75,22 @@ class Plant:
         """Deletes the unpacked files."""
         shutil.rmtree(self._dir, ignore_errors=True)
 
-    def parameter_names(self) -> list[str]:
-        """The names a run's `parameters` may set: the description's parameters."""
-        return [n for n, v in self.variables.items() if v.causality == "parameter"]
-
     def check_parameter(self, name: str) -> None:
         """Raises ValueError unless `name` is a parameter of the description."""
-        v = self.variables.get(name)
-        if v is None or v.causality != "parameter":
-            raise ValueError(
-                f"{name!r} is not a parameter of {self.md.modelName} "
-                f"(its parameters: {', '.join(self.parameter_names())})"
-            )
+        check_parameter(self.md, name)
 
     def instance(self, name: str = "flexlink_piezo") -> "PlantInstance":
         """A new instance of the FMU (free it with `close`, or use it as a context manager)."""
         return PlantInstance(self, name)
+
+
+def check_parameter(md, name: str) -> None:
+    """Raises ValueError unless `name` is a parameter of the model description `md`."""
+    names = [v.name for v in md.modelVariables if v.causality == "parameter"]
+    if name not in names:
+        raise ValueError(
+            f"{name!r} is not a parameter of {md.modelName} (its parameters: {', '.join(names)})"
+        )
 
 
 def file_digest(path: str | os.PathLike) -> str:

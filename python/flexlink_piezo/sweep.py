@@ -12,12 +12,15 @@ import atexit
 import itertools
 import math
 import os
+import threading
 from pathlib import Path
 
 import pandas as pd
 
 from .metrics import METRICS, metrics as run_metrics
-from .plant import Plant, SimulationError, default_fmu, file_digest
+import fmpy
+
+from .plant import Plant, SimulationError, check_parameter, default_fmu, file_digest
 from .scenario import SCENARIO_KEYS, Scenario
 
 #: Chunks per worker when no chunk size is given: enough to balance uneven runs, few enough
@@ -25,6 +28,9 @@ from .scenario import SCENARIO_KEYS, Scenario
 CHUNKS_PER_WORKER = 4
 
 _PLANTS: dict[str, Plant] = {}
+# One instance per worker thread and FMU, kept from chunk to chunk (reset between runs): making
+# an FMU2Slave loads the library and looks up every function, which costs more than a short run.
+_LOCAL = threading.local()
 
 
 @atexit.register
@@ -50,10 +56,10 @@ def grid_points(grid) -> pd.DataFrame:
     return points
 
 
-def _check_names(points: pd.DataFrame, plant: Plant) -> None:
+def _check_names(points: pd.DataFrame, md) -> None:
     for name in points.columns:
         if name not in SCENARIO_KEYS:
-            plant.check_parameter(name)
+            check_parameter(md, name)
 
 
 def _run_one(inst, point: dict, scenario: Scenario, wanted: list[str]) -> dict:
@@ -71,10 +77,16 @@ def _run_one(inst, point: dict, scenario: Scenario, wanted: list[str]) -> dict:
     return row
 
 
-def run_points(plant: Plant, points: list[dict], scenario: Scenario, wanted: list[str]) -> list[dict]:
-    """Runs the points in order on one instance (reset between runs); one result row each."""
+def run_points(plant: Plant, points: list[dict], scenario: Scenario, wanted: list[str],
+               inst=None) -> list[dict]:
+    """Runs the points in order on one instance (reset between runs); one result row each.
+
+    With `inst` given, runs on it and returns it (or its replacement) open as `(rows, inst)`;
+    else makes one and frees it at the end.
+    """
+    own = inst is None
+    inst = plant.instance() if own else inst
     rows = []
-    inst = plant.instance()
     try:
         for point in points:
             row = _run_one(inst, point, scenario, wanted)
@@ -83,9 +95,13 @@ def run_points(plant: Plant, points: list[dict], scenario: Scenario, wanted: lis
                 # A refused run may leave the instance unusable: a new one for the next point.
                 inst.close()
                 inst = plant.instance()
-    finally:
+    except BaseException:
         inst.close()
-    return rows
+        raise
+    if own:
+        inst.close()
+        return rows
+    return rows, inst
 
 
 def _worker_plant(path: str, digest: str, shipped: bool) -> Plant:
@@ -106,8 +122,12 @@ def _worker_plant(path: str, digest: str, shipped: bool) -> Plant:
 
 
 def _run_chunk(path, digest, shipped, points, scenario, wanted):
-    """The task: a chunk of points on this worker's unpacked FMU."""
-    return run_points(_worker_plant(path, digest, shipped), points, scenario, wanted)
+    """The task: a chunk of points on this worker's unpacked FMU and its instance."""
+    plant = _worker_plant(path, digest, shipped)
+    instances = _LOCAL.__dict__.setdefault("instances", {})
+    inst = instances.pop(digest, None) or plant.instance(f"sweep_{threading.get_ident()}")
+    rows, instances[digest] = run_points(plant, points, scenario, wanted, inst=inst)
+    return rows
 
 
 def _chunks(records: list[dict], size: int) -> list[list[dict]]:
@@ -144,11 +164,9 @@ def sweep(
     scenario = scenario or Scenario()
     points = grid_points(grid)
     path = Path(fmu) if fmu is not None else default_fmu()
-    checker = Plant(path)  # fails early on a missing FMU or an unknown parameter name
-    try:
-        _check_names(points, checker)
-    finally:
-        checker.close()
+    if not path.is_file():
+        raise FileNotFoundError(f"no FMU at {path} (build it with `cargo fmu build`)")
+    _check_names(points, fmpy.read_model_description(str(path)))  # before any worker starts
     digest = file_digest(path)
     records = points.to_dict("records")
 
@@ -209,7 +227,7 @@ def sweep_serial(grid, metrics=None, fmu=None, scenario=None) -> pd.DataFrame:
     points = grid_points(grid)
     plant = Plant(fmu)
     try:
-        _check_names(points, plant)
+        _check_names(points, plant.md)
         rows = run_points(plant, points.to_dict("records"), scenario or Scenario(), wanted)
     finally:
         plant.close()
