@@ -2,8 +2,9 @@
 
 Each task is a chunk of consecutive points. A worker process unpacks the FMU once (cached by the
 file's SHA-256, which the client sends along so a worker never runs a different FMU than asked)
-and runs its chunk on one instance, with fmi2Reset between runs. A point that fails — a value
-the FMU refuses, a diverging run — becomes a row with its message in `error`; the others go on.
+and runs its chunks on one instance per worker thread, with fmi2Reset between runs. A point that
+fails — a value the FMU refuses, a diverging run — becomes a row with its message in `error`;
+the others go on.
 """
 
 from __future__ import annotations
