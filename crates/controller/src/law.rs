@@ -110,6 +110,38 @@ pub enum ControlError {
     /// A non-finite strain sample.
     #[error("strain = {0} is not finite")]
     NonFiniteStrain(f64),
+    /// A communication step that is not a whole multiple of the sample period.
+    #[error(
+        "communication step {step} s is not a whole multiple of sample_period = {period} s \
+         (the controller samples only at its own period)"
+    )]
+    StepNotMultiple {
+        /// The refused step [s].
+        step: f64,
+        /// The sample period [s].
+        period: f64,
+    },
+}
+
+/// The most samples one communication step may run: far beyond any sensible step, and a
+/// bound on the time a call may take.
+pub const MAX_SAMPLES_PER_STEP: u64 = 100_000_000;
+
+/// How many samples a communication step of `step` seconds spans: n with n·T = step to a
+/// relative 1e-9 (the rounding of a step the master computed as a sum of periods), n ≥ 1.
+pub fn samples_in(step: f64, period: f64) -> Result<u64, ControlError> {
+    let refuse = Err(ControlError::StepNotMultiple { step, period });
+    if !(step.is_finite() && step > 0.0) {
+        return refuse;
+    }
+    let n = (step / period).round();
+    if !(n >= 1.0 && n <= MAX_SAMPLES_PER_STEP as f64) {
+        return refuse;
+    }
+    if (n * period - step).abs() > 1e-9 * step {
+        return refuse;
+    }
+    Ok(n as u64)
 }
 
 impl ControllerParameters {
@@ -276,6 +308,25 @@ impl Controller {
     /// Back to rest.
     pub fn reset(&mut self) {
         self.state = ControllerState::default();
+    }
+
+    /// The voltage the next sample would put out for `strain`, without taking the sample: the
+    /// output at a communication point, where the current input feeds through.
+    pub fn preview(&self, strain: f64) -> Result<f64, ControlError> {
+        self.clone().sample(strain)
+    }
+
+    /// A communication step of `step` seconds with `strain` held over it: runs the step's
+    /// samples (the first at the step's start). Refuses a step that is not a whole multiple of
+    /// the sample period, leaving the state unchanged.
+    pub fn advance(&mut self, strain: f64, step: f64) -> Result<(), ControlError> {
+        let n = samples_in(step, self.params.sample_period)?;
+        let mut next = self.clone();
+        for _ in 0..n {
+            next.sample(strain)?;
+        }
+        *self = next;
+        Ok(())
     }
 
     /// Takes one strain sample and returns the voltage to hold until the next sample, clamped

@@ -10,4 +10,7 @@ pub mod filter;
 pub mod law;
 
 pub use filter::{Biquad, BiquadState, ContinuousSecondOrder};
-pub use law::{ControlError, Controller, ControllerParameters, ControllerState, Law};
+pub use law::{
+    samples_in, ControlError, Controller, ControllerParameters, ControllerState, Law,
+    MAX_SAMPLES_PER_STEP,
+};

@@ -181,3 +181,33 @@ fn bad_values_are_refused_by_name() {
     );
     assert_eq!(c.state().samples, 0);
 }
+
+#[test]
+fn a_step_runs_whole_samples_or_is_refused() {
+    use flexible_link_controller::samples_in;
+    assert_eq!(samples_in(1e-3, 1e-3).unwrap(), 1);
+    assert_eq!(samples_in(0.01, 1e-3).unwrap(), 10);
+    // 0.1 + 0.2 style rounding of a master's summed steps is accepted.
+    assert_eq!(samples_in(0.1 + 0.2, 1e-3).unwrap(), 300);
+    for bad in [1.5e-3, 5e-4, 0.0, -1e-3, f64::NAN, 1e12] {
+        let msg = samples_in(bad, 1e-3).unwrap_err().to_string();
+        assert!(
+            msg.contains("not a whole multiple of sample_period"),
+            "{bad}: {msg}"
+        );
+    }
+    // Ten samples in one step equal ten steps of one sample; preview does not change state.
+    let p = ControllerParameters::default();
+    let (mut one, mut ten) = (Controller::new(&p).unwrap(), Controller::new(&p).unwrap());
+    for _ in 0..10 {
+        one.advance(3e-5, 1e-3).unwrap();
+    }
+    ten.advance(3e-5, 1e-2).unwrap();
+    assert_eq!(one.state(), ten.state());
+    let before = *ten.state();
+    let v = ten.preview(-2e-5).unwrap();
+    assert_eq!(*ten.state(), before);
+    assert_eq!(v, ten.clone().sample(-2e-5).unwrap());
+    assert!(ten.advance(3e-5, 1.5e-3).is_err());
+    assert_eq!(*ten.state(), before);
+}
