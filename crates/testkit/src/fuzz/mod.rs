@@ -21,6 +21,7 @@ mod encode;
 mod exec;
 mod master;
 mod op;
+mod seeds;
 
 use arbitrary::Unstructured;
 use flexible_link_piezo::{fmi2SetBoolean, fmi2SetInteger, fmi2SetReal, vr};
@@ -29,6 +30,7 @@ use fmi_sys::fmi2::{fmi2Boolean, fmi2Integer, fmi2Status_fmi2OK};
 pub use encode::{encode_ops, Encode};
 pub use master::Master;
 pub use op::*;
+pub use seeds::{call_sequence_seeds, real, step_now, var};
 
 use crate::state_format::with_header;
 
