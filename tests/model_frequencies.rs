@@ -48,7 +48,7 @@ fn frequency_error_falls_as_fourth_power_of_element_size() {
 }
 
 /// Table I as published, Model I: an independent FE code with the same mesh gave about
-/// 8.786, 55.09 and 154.7 Hz (SPEC.md's known discrepancy with the paper's 6.10 Hz).
+/// 8.786, 55.09 and 154.7 Hz (docs/MODEL.md, "Calibration": the known discrepancy with the paper's 6.10 Hz).
 #[test]
 fn model_i_with_table_i_values() {
     let f = FlexibleLink::new(&Parameters::model_i())
@@ -81,7 +81,7 @@ fn calibrated_link_reproduces_the_papers_frequencies() {
 }
 
 /// In-plane bending of a rotating cantilever with geometric stiffening, λ = ω√(ρSL⁴/EI) against
-/// γ = θ̇√(ρSL⁴/EI) (SPEC.md).
+/// γ = θ̇√(ρSL⁴/EI) (docs/MODEL.md, "Independent truths").
 #[test]
 fn rotating_cantilever_with_stiffening_matches_reference() {
     let s = table_i_link();

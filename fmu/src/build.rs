@@ -20,11 +20,23 @@ pub struct FmuCrate {
 
 /// Every FMU `cargo fmu build` builds and packs. The first is the plant, the one the
 /// cross-check files and the demo are about.
-pub const FMUS: &[FmuCrate] = &[FmuCrate {
-    package: "flexible-link-piezo",
-    crate_dir: ".",
-    library: "libflexible_link_piezo.so",
-}];
+pub const FMUS: &[FmuCrate] = &[
+    FmuCrate {
+        package: "flexible-link-piezo",
+        crate_dir: ".",
+        library: "libflexible_link_piezo.so",
+    },
+    FmuCrate {
+        package: "flexible-link-controller",
+        crate_dir: "crates/controller",
+        library: "libflexible_link_controller.so",
+    },
+    FmuCrate {
+        package: "motion-profile",
+        crate_dir: "crates/motion",
+        library: "libmotion_profile.so",
+    },
+];
 
 /// What `cargo fmu build` is asked to do.
 #[derive(Clone, Debug, Default)]

@@ -1,7 +1,7 @@
 """FlexibleLinkPiezo.fmu driven by fmpy, as a user of the FMU would drive it.
 
 Expected values come from outside the code under test: the analytic integral of the input, the
-uniform and rotating cantilever formulas (SPEC.md, "Independent truths"), an independent FE
+uniform and rotating cantilever formulas (docs/MODEL.md, "Independent truths"), an independent FE
 computation of Model I with Table I, and physical consequences (control damps vibration,
 identical inputs give identical outputs).
 """
@@ -122,7 +122,7 @@ def frequencies(slave, vr, **start_values):
 def test_model_one_with_table_one_matches_an_independent_fe_code(slave, vr):
     f = frequencies(slave, vr, model=1)
     assert np.all(np.diff(f) > 0), f
-    # An independent FE computation of Model I's mesh with Table I values (SPEC.md).
+    # An independent FE computation of Model I's mesh with Table I values (docs/MODEL.md, "Parameters (Table I)").
     assert f[0] == pytest.approx(8.786, rel=0.01)
     assert f[1] == pytest.approx(55.1, rel=0.01)
     assert f[2] == pytest.approx(154.7, rel=0.01)
@@ -166,7 +166,7 @@ def test_uniform_cantilever_frequencies_and_ratios(slave, vr):
 )
 def test_rotating_cantilever_in_plane_frequency(slave, vr, gamma, stiffening, lam):
     """natural_frequency[1] at the initial hub speed: lambda = omega sqrt(rho S L^4 / EI)
-    against gamma = speed sqrt(rho S L^4 / EI) (SPEC.md: in-plane bending, hub radius 0)."""
+    against gamma = speed sqrt(rho S L^4 / EI) (docs/MODEL.md, "Independent truths": in-plane bending, hub radius 0)."""
     values, scale = uniform_beam({"geometric_stiffening": stiffening})
     values["initial_speed"] = gamma * scale  # scale = sqrt(EI / (rho S L^4)) [1/s]
     f1 = frequencies(slave, vr, **values)[0]
