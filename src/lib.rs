@@ -6,6 +6,9 @@
 //! The crate root is the FMU's surface for Rust callers (the tests, the in-process master):
 //! the exported `fmi2…` functions, the value-reference constants [`vr`], the [`GUID`] and the
 //! variable table generated from `modelDescription.xml` by `build.rs`.
+// The library is documented; the benches' criterion macros are not, so the lint is set here
+// rather than through `[lints]` for the whole package.
+#![warn(missing_docs)]
 
 pub use flexible_link_model as model;
 

@@ -1,5 +1,8 @@
 //! Getting and setting variables, input derivatives and status: one generic path per kind of
 //! call, over the [`Scalar`] types Real, Integer and Boolean.
+//!
+//! Safety contract of every function: the FMI 2.0 standard's (see [`crate::functions`]).
+#![allow(clippy::missing_safety_doc)]
 
 use std::fmt::Display;
 
