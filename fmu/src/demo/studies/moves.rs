@@ -17,7 +17,6 @@ const SCAN_FACTOR: f64 = 0.85;
 const BISECTION_WIDTH: f64 = 1e-6;
 
 /// The cycloidal π/2 move of the given duration.
-
 pub(super) fn cycloidal(duration: f64) -> CycloidalMove {
     CycloidalMove {
         angle: paper::MOVE_ANGLE,
