@@ -143,14 +143,11 @@ fn the_fmu_has_the_beams_first_frequency() {
     check_first_frequency(CLAMP);
 }
 
-/// Found while writing these tests: with a 1 mm clamp piece (two 0.5 mm elements beside
-/// 1 m ones at mesh_refinement 2) the FMU's ω1 is 1.85344 rad/s, 0.51 % *below* beam theory
-/// (1.86289) and below the coarser mesh's 1.86291, which Rayleigh–Ritz rules out. The dense
-/// eigen solver's absolute error is about ε·λmax, and λmax ≈ EI/(ρS l⁴) of the 0.5 mm element
-/// is ~4e16 rad²/s², against ω1² = 3.47. Not fixed here (it needs a more accurate eigen
-/// analysis of the low modes in src/model/modes.rs); run with --ignored to see it.
+/// A 1 mm clamp piece (two 0.5 mm elements beside 1 m ones at mesh_refinement 2): λmax of the
+/// 0.5 mm element is ~4e16 rad²/s² against ω1² = 3.47, so a dense eigen solve whose absolute
+/// error is ε·λmax once gave ω1 0.51 % low. The low modes now come from the inverse problem
+/// and Rayleigh quotients (docs/MODEL.md, section Eigen analysis) and keep beam theory here.
 #[test]
-#[ignore = "known defect: low modes of meshes with 1000x element-size contrast lose accuracy"]
 fn a_one_millimetre_clamp_piece_keeps_the_first_frequency() {
     check_first_frequency(1e-3);
 }
