@@ -9,6 +9,7 @@ pub mod assembly;
 pub mod calibrate;
 pub mod element;
 pub mod integrator;
+pub mod linear;
 pub mod link;
 pub mod mesh;
 pub mod modes;
