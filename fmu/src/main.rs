@@ -6,7 +6,9 @@ mod crosscheck;
 mod demo;
 
 mod docs;
+mod linearize;
 mod pack;
+mod ssp;
 
 use fmi2_description::ModelDescription;
 use std::path::{Path, PathBuf};
@@ -33,6 +35,10 @@ COMMANDS:
                 FMI cross-check files: the .fmu, _in.csv, _ref.csv (from the packed FMU), _ref.opt.
     demo        Build the FMU and run the paper's studies through it: CSV, PNG plots and
                 report.md in target/demo/ (cargo fmu demo --help for its options).
+    linearize   Write the plant's exact linear model (A, B, C, D; discrete Phi, Gamma) as JSON and CSV
+                with a README.md into target/linear/ (cargo fmu linearize --help for its options).
+    ssp         Write target/fmu/FlexibleLinkSystem.ssp, the closed loop as an SSP 1.0 archive
+                (--plant-only: the plant alone under a held voltage; cargo fmu ssp --help).
     variables   Print the variables table (Markdown) generated from modelDescription.xml.
     help        Print this help.
 
@@ -278,6 +284,8 @@ fn main() -> ExitCode {
         Some("build") => build(&args[1..]),
         Some("variables") => variables(&args[1..]),
         Some("demo") => demo::run(&args[1..]),
+        Some("linearize") => linearize::run(&args[1..], &target_dir(&workspace_root())),
+        Some("ssp") => ssp::run(&args[1..], &target_dir(&workspace_root())),
         Some(other) => Err(format!("unknown command {other:?}\n\n{HELP}")),
     };
     match result {

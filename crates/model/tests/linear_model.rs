@@ -133,7 +133,6 @@ fn eigenvalues_give_natural_frequencies_and_modal_damping() {
 fn rotation_softens_mode_one_by_the_speed_squared() {
     let link = FlexibleLink::new(&Parameters::model_ii()).unwrap();
     let w1 = 2.0 * std::f64::consts::PI * link.natural_frequencies(0.0)[0];
-    let alpha = Parameters::model_ii().stiffness_damping;
     for speed in [3.0, 0.5 * w1, -0.9 * w1] {
         let lm = LinearModel::new(&link, speed).unwrap();
         let (w, _) = underdamped(&lm.eigenvalues().unwrap())[0];
@@ -144,7 +143,6 @@ fn rotation_softens_mode_one_by_the_speed_squared() {
             "θ̇ {speed}: {} vs {want}",
             w * w
         );
-        let _ = alpha;
     }
 }
 
@@ -166,13 +164,14 @@ fn stiffened_model_matches_the_beams_eigen_analysis_at_speed() {
     let lm = LinearModel::new(&link, speed).unwrap().truncated(8);
     assert!(lm.coupled());
     let modes = underdamped(&lm.eigenvalues().unwrap());
-    for i in 0..3 {
-        let want = full.eigenvalues[i].sqrt();
-        assert!(
-            (modes[i].0 - want).abs() < 1e-6 * want,
-            "mode {i}: {} vs {want}",
-            modes[i].0
-        );
+    for (i, (&(w, _), w2)) in modes
+        .iter()
+        .zip(full.eigenvalues.iter())
+        .take(3)
+        .enumerate()
+    {
+        let want = w2.sqrt();
+        assert!((w - want).abs() < 1e-6 * want, "mode {i}: {w} vs {want}");
     }
     // Stiffening raises mode 1 above the unstiffened ω1² − θ̇².
     let w1 = 2.0 * std::f64::consts::PI * link.natural_frequencies(0.0)[0];

@@ -1,0 +1,336 @@
+"""The linear model and the SSP system against independent runs.
+
+- `cargo fmu linearize`'s JSON, stepped with numpy, against fmpy driving the packed plant FMU.
+- `cargo fmu ssp`'s archive: its SSD validated by fmpy against the SSP 1.0 schema, run by
+  libcosim (libcosimpy) and by fmpy's simulate_ssp, each checked against the same system
+  stepped in-process with fmpy's FMU2Slave in that master's own order of calls.
+
+libcosim's fixed-step algorithm (the order replayed by `lockstep` below): parameters are set
+before fmi2SetupExperiment and fmi2EnterInitializationMode; then, once per component, every
+component gets its pending inputs and is read, and outputs are copied to the inputs they
+connect to; fmi2ExitInitializationMode, read, copy; then each step: every component gets its
+pending inputs, steps and is read, and only then are outputs copied to inputs. A loop that
+passes through two components thus sees one step of delay.
+"""
+
+import json
+import os
+import subprocess
+import zipfile
+from pathlib import Path
+
+import fmpy
+import numpy as np
+import pytest
+from fmpy.fmi2 import FMU2Slave
+from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+from lxml import etree
+
+from conftest import REPO, Slave, _target_dir
+
+H = 1e-3
+HELD_VOLTAGE = 50.0
+
+
+def cargo_fmu(*args):
+    """`cargo fmu ARGS`, or $CARGO_FMU ARGS when that names an already built tool binary."""
+    tool = os.environ.get("CARGO_FMU")
+    command = [tool] if tool else ["cargo", "fmu"]
+    subprocess.run([*command, *args], cwd=REPO, check=True)
+
+
+def voltage_schedule(k):
+    """A staircase of held voltages, inside the driver's limits (the linear model's domain)."""
+    return [0.0, 100.0, -60.0, 140.0, 20.0][(k // 200) % 5]
+
+
+# ------------------------------------------------------------------ the linear model
+
+
+@pytest.fixture(scope="session")
+def linear_model(fmu_file, tmp_path_factory):
+    out = tmp_path_factory.mktemp("linear")
+    cargo_fmu("linearize", "--format", "both", "--out", str(out))
+    model = json.loads((out / "linear_model.json").read_text())
+    model["dir"] = out
+    return model
+
+
+def test_linearize_writes_json_csv_and_a_readme(linear_model):
+    out = linear_model["dir"]
+    n = 2 * linear_model["modes"]
+    for name, shape in [("A", (n, n)), ("B", (n, 2)), ("C", (3, n)), ("D", (3, 2)),
+                        ("Phi", (n, n)), ("Gamma", (n, 2))]:
+        from_json = np.array(linear_model[name])
+        from_csv = np.loadtxt(out / f"{name}.csv", delimiter=",", ndmin=2)
+        assert from_json.shape == shape, name
+        assert np.array_equal(from_json, from_csv), name
+    assert "python-control" in (out / "README.md").read_text()
+    assert linear_model["inputs"] == ["motor_acceleration", "actuator_voltage"]
+
+
+def test_linear_model_reproduces_the_packed_fmu(linear_model, unzipdir, md, vr):
+    """Held voltage steps, 1 ms steps: fmpy's run of the FMU and x⁺ = Φx + Γu agree."""
+    phi, gamma, c = (np.array(linear_model[k]) for k in ("Phi", "Gamma", "C"))
+    assert linear_model["step"] == H
+    s = Slave(unzipdir, md)
+    try:
+        s.init(vr=vr)
+        x = np.zeros(phi.shape[0])
+        fmu_out, lin_out = [], []
+        for k in range(1000):
+            e = voltage_schedule(k)
+            s.fmu.setReal([vr["actuator_voltage"]], [e])
+            s.fmu.doStep(k * H, H)
+            fmu_out.append(s.fmu.getReal([vr["strain"], vr["tip_deflection"]]))
+            x = phi @ x + gamma @ np.array([0.0, e])
+            lin_out.append((c @ x)[:2])
+    finally:
+        s.close()
+    fmu_out, lin_out = np.array(fmu_out), np.array(lin_out)
+    for i, name in enumerate(["strain", "tip_deflection"]):
+        peak = np.abs(fmu_out[:, i]).max()
+        assert peak > 0, name
+        err = np.abs(fmu_out[:, i] - lin_out[:, i]).max()
+        assert err <= 1e-9 * peak, f"{name}: {err / peak:.2e} of the peak"
+
+
+# ------------------------------------------------------------------ the SSP archive
+
+
+def ssp_resources(ssp_file, tmp_path):
+    """The archive unpacked into tmp_path; its FMUs are under resources/."""
+    return Path(fmpy.extract(str(ssp_file), unzipdir=str(tmp_path / "ssp")))
+
+
+@pytest.fixture(scope="session")
+def plant_only_ssp(fmu_file, tmp_path_factory):
+    out = tmp_path_factory.mktemp("ssp") / "PlantOnly.ssp"
+    cargo_fmu("ssp", "--plant-only", "--voltage", str(HELD_VOLTAGE), "--stop", "1", "--out", str(out))
+    return out
+
+
+def closed_loop_fmus_present():
+    fmu_dir = _target_dir() / "fmu"
+    return all((fmu_dir / f).is_file() for f in ["FlexibleLinkController.fmu", "MotionProfile.fmu"])
+
+
+@pytest.fixture(scope="session")
+def system_ssp(fmu_file):
+    if not closed_loop_fmus_present():
+        pytest.skip("the controller and motion FMUs are not packed (cargo fmu build packs them)")
+    cargo_fmu("ssp")
+    return _target_dir() / "fmu" / "FlexibleLinkSystem.ssp"
+
+
+def test_plant_only_ssd_validates_against_the_ssp_schema(plant_only_ssp):
+    ssd = read_ssd(str(plant_only_ssp), validate=True)
+    assert ssd.version == "1.0"
+    [plant] = ssd.system.elements
+    assert (plant.name, plant.source) == ("plant", "resources/FlexibleLinkPiezo.fmu")
+    kinds = {c.name: c.kind for c in plant.connectors}
+    assert kinds["strain"] == "output"
+    assert set(kinds.values()) == {"output"}, "alone, the plant's inputs are bindings"
+
+
+def test_system_ssd_validates_and_has_the_three_connections(system_ssp):
+    ssd = read_ssd(str(system_ssp), validate=True)
+    assert sorted(e.name for e in ssd.system.elements) == ["controller", "motion", "plant"]
+    links = {(c.startElement, c.startConnector, c.endElement, c.endConnector)
+             for c in ssd.system.connections}
+    assert links == {
+        ("motion", "motor_acceleration", "plant", "motor_acceleration"),
+        ("plant", "strain", "controller", "strain"),
+        ("controller", "actuator_voltage", "plant", "actuator_voltage"),
+    }
+
+
+# ------------------------------------------------------------------ masters
+
+
+class Component:
+    """One FMU of the SSD, instantiated with fmpy for the in-process replay."""
+
+    def __init__(self, element, unpacked, parameters):
+        fmu_path = unpacked / element.source
+        self.md = fmpy.read_model_description(str(fmu_path))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.name = element.name
+        self.inputs = [c.name for c in element.connectors if c.kind == "input"]
+        self.outputs = [c.name for c in element.connectors if c.kind == "output"]
+        self.parameters = parameters
+        unzipped = fmpy.extract(str(fmu_path), unzipdir=str(unpacked / f"{element.name}.unzipped"))
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=unzipped,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier,
+                             instanceName=element.name)
+        self.fmu.instantiate()
+
+    def set(self, values):
+        for name, value in values.items():
+            v = self.vars[name]
+            if v.type == "Real":
+                self.fmu.setReal([v.valueReference], [float(value)])
+            elif v.type == "Integer":
+                self.fmu.setInteger([v.valueReference], [int(value)])
+            else:
+                self.fmu.setBoolean([v.valueReference], [bool(value)])
+
+    def get(self):
+        return dict(zip(self.outputs,
+                        self.fmu.getReal([self.vars[n].valueReference for n in self.outputs])))
+
+
+def ssd_parameters(ssp_file):
+    """{component: {name: value}} of the SSD's inline ParameterSets, read from the XML."""
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    with zipfile.ZipFile(ssp_file) as z:
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+    out = {}
+    for comp in root.iterfind(".//ssd:Component", ns):
+        values = {}
+        for p in comp.iterfind(".//ssv:Parameter", ns):
+            (typed,) = list(p)
+            text = typed.get("value")
+            kind = etree.QName(typed).localname
+            values[p.get("name")] = {"Real": float, "Integer": int}.get(kind, lambda t: t == "true")(text)
+        out[comp.get("name")] = values
+    return out
+
+
+def lockstep(ssp_file, tmp_path, steps, observe, libcosim_order=True):
+    """The SSD's system stepped in-process; returns `observe` = (component, output) per step.
+
+    libcosim_order: parameters before setupExperiment, input bindings and outputs exchanged
+    through one initialisation iteration per component (libcosim); otherwise fmpy's
+    simulate_ssp order: parameters after setupExperiment, every input connector 0 until the
+    first exchange, no exchange before the first step.
+    """
+    ssd = read_ssd(str(ssp_file), validate=False)
+    unpacked = ssp_resources(ssp_file, tmp_path)
+    params = ssd_parameters(ssp_file)
+    comps = {e.name: Component(e, unpacked, params.get(e.name, {})) for e in ssd.system.elements}
+    links = [(c.startElement, c.startConnector, c.endElement, c.endConnector)
+             for c in ssd.system.connections]
+    outputs = {}
+
+    def exchange():
+        for a, out, b, inp in links:
+            pending[b][inp] = outputs[a][out]
+
+    try:
+        pending = {n: {} for n in comps}
+        for c in comps.values():
+            fixed = {k: v for k, v in c.parameters.items() if c.vars[k].causality != "input"}
+            inputs = {k: v for k, v in c.parameters.items() if c.vars[k].causality == "input"}
+            if libcosim_order:
+                c.set(fixed)
+                c.fmu.setupExperiment(startTime=0.0)
+                pending[c.name].update(inputs)
+            else:
+                c.fmu.setupExperiment(startTime=0.0)
+                c.set(c.parameters)
+                pending[c.name].update({i: 0.0 for i in c.inputs})
+            c.fmu.enterInitializationMode()
+        if libcosim_order:
+            for _ in range(len(comps)):
+                for c in comps.values():
+                    c.set(pending[c.name])
+                    outputs[c.name] = c.get()
+                exchange()
+        for c in comps.values():
+            c.set(pending[c.name])
+            c.fmu.exitInitializationMode()
+            outputs[c.name] = c.get()
+        if libcosim_order:
+            exchange()
+        seen = []
+        for k in range(steps):
+            for c in comps.values():
+                c.set(pending[c.name])
+                c.fmu.doStep(k * H, H)
+                outputs[c.name] = c.get()
+            exchange()
+            seen.append(outputs[observe[0]][observe[1]])
+        return np.array(seen)
+    finally:
+        for c in comps.values():
+            c.fmu.terminate()
+            c.fmu.freeInstance()
+
+
+def libcosim_run(ssp_file, steps, component, output):
+    """libcosim runs the archive with its DefaultExperiment's step; `output` after each step."""
+    cosim = pytest.importorskip("libcosimpy.CosimExecution")
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)  # its trace of every FMI call would flood the log
+
+    execution = cosim.CosimExecution.from_ssp_file(str(ssp_file))
+    observer = CosimObserver.create_last_value()
+    assert execution.add_observer(observer)
+    index = execution.slave_index_from_instance_name(component)
+    variables = {v.name.decode() if isinstance(v.name, bytes) else v.name: v.reference
+                 for v in execution.slave_variables(index)}
+    vr = variables[output]
+    seen = []
+    for _ in range(steps):
+        assert execution.step(1), "libcosim failed a step"
+        seen.append(observer.last_real_values(index, [vr])[0])
+    assert execution.status().current_time == steps * int(round(H * 1e9))
+    return np.array(seen)
+
+
+def assert_close(got, want, what):
+    peak = np.abs(want).max()
+    assert peak > 0, f"{what}: nothing moved"
+    err = np.abs(got - want).max()
+    assert err <= 1e-9 * peak, f"{what}: {err / peak:.2e} of the peak"
+
+
+def test_libcosim_runs_the_plant_alone(plant_only_ssp, tmp_path, linear_model):
+    steps = 500
+    got = libcosim_run(plant_only_ssp, steps, "plant", "strain")
+    want = lockstep(plant_only_ssp, tmp_path, steps, ("plant", "strain"))
+    assert_close(got, want, "libcosim vs in-process")
+    # And against the linear model: a step of HELD_VOLTAGE from rest.
+    phi, gamma, c = (np.array(linear_model[k]) for k in ("Phi", "Gamma", "C"))
+    x, lin = np.zeros(phi.shape[0]), []
+    for _ in range(steps):
+        x = phi @ x + gamma @ np.array([0.0, HELD_VOLTAGE])
+        lin.append((c @ x)[0])
+    assert_close(got, np.array(lin), "libcosim vs linear model")
+
+
+def test_simulate_ssp_runs_the_plant_alone(plant_only_ssp, tmp_path):
+    from fmpy.ssp.simulation import simulate_ssp
+
+    # simulate_ssp ignores the SSD's bindings: the same values, passed explicitly.
+    bound = ssd_parameters(plant_only_ssp)["plant"]
+    pset = ParameterSet(name="explicit", parameters=[
+        Parameter(name=f"plant.{k}", type="Real", value=v) for k, v in bound.items()])
+    steps = 300
+    result = simulate_ssp(str(plant_only_ssp), stop_time=steps * H, step_size=H, parameter_set=pset)
+    want = lockstep(plant_only_ssp, tmp_path, steps, ("plant", "strain"), libcosim_order=False)
+    assert_close(result["plant.strain"][:steps], want, "simulate_ssp vs in-process")
+
+
+def test_libcosim_runs_the_closed_loop(system_ssp, tmp_path):
+    steps = 2000
+    got = libcosim_run(system_ssp, steps, "plant", "strain")
+    want = lockstep(system_ssp, tmp_path, steps, ("plant", "strain"))
+    assert_close(got, want, "libcosim vs in-process")
+
+
+def test_simulate_ssp_runs_the_closed_loop(system_ssp, tmp_path):
+    from fmpy.ssp.simulation import simulate_ssp
+
+    params = ssd_parameters(system_ssp)
+    pset = ParameterSet(name="explicit", parameters=[
+        Parameter(name=f"{c}.{k}", type=type(v).__name__, value=v)
+        for c, values in params.items() for k, v in values.items()])
+    steps = 1000
+    result = simulate_ssp(str(system_ssp), stop_time=steps * H, step_size=H, parameter_set=pset)
+    want = lockstep(system_ssp, tmp_path, steps, ("plant", "strain"), libcosim_order=False)
+    assert_close(result["plant.strain"][:steps], want, "simulate_ssp vs in-process")
