@@ -2,6 +2,8 @@
 //! (22 elements) and refined ×10 (220 elements); a whole 90° move; the 30 s scenario (a fast
 //! move, then free vibration with the actuator driven from the gauge); and the cost of
 //! building the model. `cargo bench --bench model` prints the medians.
+// criterion_group! and criterion_main! define functions that cannot carry doc comments.
+#![allow(missing_docs)]
 
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion};
 use flexible_link_piezo::model::motion::CycloidalMove;

@@ -10,9 +10,9 @@ use flexible_link_piezo::model::motion::CycloidalMove;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
-use testkit::packed::{packed_fmu, workspace_dir};
 use std::io::{Read, Write};
 use std::sync::Mutex;
+use testkit::packed::{packed_fmu, workspace_dir};
 
 const KP: f64 = 600.0; // N·m per unit strain (the paper's gain)
 const D1: f64 = 1e-3; // N·m/V, the FMU's default piezo_constant

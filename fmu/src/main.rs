@@ -10,7 +10,9 @@ mod crosscheck;
 mod demo;
 mod docs;
 mod importer;
+mod linearize;
 mod pack;
+mod ssp;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -62,6 +64,22 @@ enum Commands {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
+    /// Write the plant's exact linear model (A, B, C, D; discrete Phi, Gamma) as JSON and CSV
+    /// with a README.md into target/linear/ (`cargo fmu linearize --help` for its options).
+    #[command(disable_help_flag = true)]
+    Linearize {
+        /// The options of `cargo fmu linearize` (see its --help).
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+        args: Vec<String>,
+    },
+    /// Write target/fmu/FlexibleLinkSystem.ssp, the closed loop as an SSP 1.0 archive, from the
+    /// packed FMUs (`cargo fmu build` writes it too; `cargo fmu ssp --help` for its options).
+    #[command(disable_help_flag = true)]
+    Ssp {
+        /// The options of `cargo fmu ssp` (see its --help).
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+        args: Vec<String>,
+    },
     /// Print the variables table (Markdown) generated from modelDescription.xml.
     Variables {
         /// Replace the generated table in README.md instead of printing it.
@@ -70,12 +88,15 @@ enum Commands {
     },
 }
 
-/// `cargo fmu build`: every FMU, then the plant's cross-check files.
+/// `cargo fmu build`: every FMU, the plant's cross-check files, then the SSP system of the
+/// packed FMUs.
 fn build_command(options: &build::Options) -> Result<(), String> {
     let packed = build::build_fmus(options)?;
     let plant = packed.first().ok_or("no FMU was packed")?;
     crosscheck::write(&plant.path, &plant.description)?;
-    Ok(())
+    let fmu_dir = plant.path.parent().ok_or("the FMU has no directory")?;
+    let system = ssp::closed_loop_system(ssp::SHOWCASE_STOP_TIME, ssp::SHOWCASE_STEP)?;
+    ssp::write(&system, fmu_dir, &fmu_dir.join(ssp::SSP_FILE))
 }
 
 /// `cargo fmu variables`: print the plant's table or put it into README.md.
@@ -100,6 +121,10 @@ fn main() -> ExitCode {
     let result = match Cli::parse().command {
         Commands::Build { no_cargo, out } => build_command(&build::Options { no_cargo, out }),
         Commands::Demo { fmu, out } => demo::run(fmu, out),
+        Commands::Linearize { args } => {
+            linearize::run(&args, &build::target_dir(&build::workspace_root()))
+        }
+        Commands::Ssp { args } => ssp::run(&args, &build::target_dir(&build::workspace_root())),
         Commands::Variables { write_readme } => variables_command(write_readme),
     };
     match result {

@@ -16,9 +16,9 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::assembly::Beam;
-use super::state::LinkState;
 use super::modes::Modes;
 use super::propagator::{Propagator, PropagatorFit};
+use super::state::LinkState;
 
 /// The excitation over one interval [0, h].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
