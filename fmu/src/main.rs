@@ -94,9 +94,14 @@ fn build_command(options: &build::Options) -> Result<(), String> {
     let packed = build::build_fmus(options)?;
     let plant = packed.first().ok_or("no FMU was packed")?;
     crosscheck::write(&plant.path, &plant.description)?;
-    let fmu_dir = plant.path.parent().ok_or("the FMU has no directory")?;
-    let system = ssp::closed_loop_system(ssp::SHOWCASE_STOP_TIME, ssp::SHOWCASE_STEP)?;
-    ssp::write(&system, fmu_dir, &fmu_dir.join(ssp::SSP_FILE))
+    // The SSP names its FMUs by their model identifiers, so it is written only when they are
+    // packed under those names (not for `--out`).
+    if options.out.is_none() {
+        let fmu_dir = plant.path.parent().ok_or("the FMU has no directory")?;
+        let system = ssp::closed_loop_system(ssp::SHOWCASE_STOP_TIME, ssp::SHOWCASE_STEP)?;
+        ssp::write(&system, fmu_dir, &fmu_dir.join(ssp::SSP_FILE))?;
+    }
+    Ok(())
 }
 
 /// `cargo fmu variables`: print the plant's table or put it into README.md.

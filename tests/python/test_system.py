@@ -334,3 +334,29 @@ def test_simulate_ssp_runs_the_closed_loop(system_ssp, tmp_path):
     result = simulate_ssp(str(system_ssp), stop_time=steps * H, step_size=H, parameter_set=pset)
     want = lockstep(system_ssp, tmp_path, steps, ("plant", "strain"), libcosim_order=False)
     assert_close(result["plant.strain"][:steps], want, "simulate_ssp vs in-process")
+
+
+def test_the_readme_libcosim_example_runs(system_ssp, tmp_path, monkeypatch, capsys):
+    """The README's libcosimpy snippet, as a user copies it, prints the loop's true peak."""
+    import re
+
+    readme = (REPO / "README.md").read_text()
+    [code] = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "CosimExecution" in b]
+    code = code.replace("target/fmu/FlexibleLinkSystem.ssp", str(system_ssp))
+    monkeypatch.chdir(REPO)
+    exec(compile(code, "README.md", "exec"), {})
+    m = re.search(r"peak \|strain\| = (\S+) microstrain", capsys.readouterr().out)
+    assert m
+    want = np.abs(lockstep(system_ssp, tmp_path, 2000, ("plant", "strain"))).max()
+    assert float(m.group(1)) == pytest.approx(want * 1e6, abs=0.05)
+
+
+@pytest.mark.parametrize("name", ["FlexibleLinkController.fmu", "MotionProfile.fmu"])
+def test_fmpy_validates_the_controller_and_motion_fmus(fmu_file, name):
+    """`cargo fmu build` (run for fmu_file) packs them beside the plant; fmpy finds no problem."""
+    from fmpy.validation import validate_fmu
+
+    path = _target_dir() / "fmu" / name
+    assert path.is_file(), f"{path} was not packed"
+    problems = validate_fmu(str(path))
+    assert problems == [], "\n".join(problems)
