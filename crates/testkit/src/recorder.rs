@@ -8,7 +8,7 @@
 //! instance gets a unique name ([`unique_name`]) and reads only its own messages.
 
 use std::cell::Cell;
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Mutex, MutexGuard, Once};
 
@@ -34,7 +34,9 @@ impl Message {
 }
 
 /// Messages by instance name.
-static MESSAGES: Mutex<Option<HashMap<String, Vec<Message>>>> = Mutex::new(None);
+// A BTreeMap, not a HashMap: its pointers point at the start of its nodes, so valgrind sees the
+// table as still reachable at exit, where a HashMap's interior pointer reads as possibly lost.
+static MESSAGES: Mutex<Option<BTreeMap<String, Vec<Message>>>> = Mutex::new(None);
 
 thread_local! {
     /// Error messages logged on this thread, whatever the instance name (for an instance
@@ -67,7 +69,7 @@ impl Log for Recorder {
     fn flush(&self) {}
 }
 
-fn table() -> MutexGuard<'static, Option<HashMap<String, Vec<Message>>>> {
+fn table() -> MutexGuard<'static, Option<BTreeMap<String, Vec<Message>>>> {
     // A test that panicked while holding the lock leaves the table usable for the others.
     MESSAGES
         .lock()
@@ -109,7 +111,7 @@ pub fn unique_name(prefix: &str) -> String {
 /// Starts keeping the messages logged under `name` (before instantiating under it).
 pub fn watch(name: &str) {
     table()
-        .get_or_insert_with(HashMap::new)
+        .get_or_insert_with(BTreeMap::new)
         .entry(name.to_owned())
         .or_default();
 }
