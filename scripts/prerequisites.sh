@@ -15,7 +15,7 @@
 
 PREREQ_ROOT=${PREREQ_ROOT:-/}
 
-say() { printf '%s: %s\n' "$(basename "$0")" "$*" >&2; }
+say() { printf '%s [%ss]: %s\n' "$(basename "$0")" "$SECONDS" "$*" >&2; }
 
 # The libclang shared libraries that clang-sys (bindgen's loader, `runtime` feature) accepts on
 # Linux: libclang.so, libclang-N.so, libclang.so.N, libclang-N.so.N… — but never the C++

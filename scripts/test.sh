@@ -55,7 +55,7 @@ bash scripts/memcheck.sh --quick
 
 say "pytest tests/python"
 set +e
-"$VENV/bin/python" -m pytest tests/python
+"$VENV/bin/python" -m pytest --durations=15 tests/python
 status=$?
 set -e
 if [[ $status -eq 5 ]]; then
