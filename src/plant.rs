@@ -8,7 +8,7 @@ use fmi2_export::{
 use serde::{Deserialize, Serialize};
 
 use crate::fields::{field, Field, FIELDS};
-use crate::model::{FlexibleLink, Inputs, LinkState, Parameters, StepError};
+use crate::model::{FlexibleLink, Inputs, LinkState, Parameters, StepError, SOFTENING_MARGIN};
 
 /// The plant FMU's model.
 #[derive(Default)]
@@ -21,6 +21,9 @@ pub struct Plant {
     link: Option<FlexibleLink>,
     /// natural_frequency[1..5], computed once per built model (they need an eigen-analysis).
     frequencies: Option<Vec<f64>>,
+    /// Whether this run has logged that the hub speed came near a mode's divergence: the
+    /// warning is given once (fmi2Reset clears it; a restored FMU state does not repeat it).
+    softening_warned: bool,
 }
 
 /// The plant's part of an FMU state.
@@ -193,7 +196,7 @@ impl Model for Plant {
         self.link(ctx).map(|_| ())
     }
 
-    fn do_step(&mut self, _: &Context, t: f64, h: f64) -> Outcome {
+    fn do_step(&mut self, ctx: &Context, t: f64, h: f64) -> Outcome {
         let inputs = self.inputs;
         let link = self.link.as_mut().expect("a model exists in StepComplete");
         match link.advance(h, &inputs) {
@@ -204,6 +207,27 @@ impl Model for Plant {
                 return Err(Failure::Failed(format!(
                     "step from t = {t} with h = {h} failed: {e}"
                 )))
+            }
+        }
+        if !self.softening_warned {
+            if let Some(m) = link.softened_mode(link.state().motor_speed) {
+                self.softening_warned = true;
+                ctx.log(
+                    Category::Warning,
+                    &format!(
+                        "at t = {} s the motor speed {:.6} rad/s is within {:.0} % of mode {}'s \
+                         divergence speed ω{} = {:.6} rad/s: without geometric_stiffening the \
+                         rotating frame's softening −θ̇²M makes that mode diverge at |θ̇| = ω{}; \
+                         set geometric_stiffening = true, or keep the speed lower",
+                        t + h,
+                        m.motor_speed,
+                        100.0 * SOFTENING_MARGIN,
+                        m.mode,
+                        m.mode,
+                        m.divergence_speed,
+                        m.mode,
+                    ),
+                );
             }
         }
         // The inputs are a first-order Taylor series valid until the master sets them again.

@@ -235,3 +235,60 @@ fn with_stiffening_the_spin_up_stays_bounded() {
          static {static_tip:.3} m"
     );
 }
+
+/// The warnings (fmi2Warning) among the instance's messages.
+fn warnings(f: &Fmu) -> Vec<String> {
+    f.messages()
+        .into_iter()
+        .filter(|m| m.level == log::Level::Warn)
+        .map(|m| m.text)
+        .collect()
+}
+
+/// The time a softening warning names ("at t = … s").
+fn warning_time(text: &str) -> f64 {
+    let rest = text
+        .split("at t = ")
+        .nth(1)
+        .expect("the warning names its time");
+    rest.split(' ').next().unwrap().parse().expect("a number")
+}
+
+#[test]
+fn without_stiffening_a_warning_comes_once_before_the_divergence() {
+    let f = krb_instance(false);
+    let (failure, _) = spin_up(&f);
+    let (t_error, _) = failure.expect("diverges");
+    let w = warnings(&f);
+    assert_eq!(w.len(), 1, "one warning, with logging off: {w:?}");
+    assert!(
+        w[0].contains("mode 1") && w[0].contains("geometric_stiffening"),
+        "{w:?}"
+    );
+    // Given at the end of the first step whose speed reached 0.9 ω1 (beam theory's ω1; the
+    // mesh's is within 1e-5 of it, far less than one step's change of speed).
+    let t = warning_time(&w[0]);
+    let bound = 0.9 * first_frequency();
+    assert!(speed(t) >= bound * (1.0 - 1e-5), "θ̇({t}) = {}", speed(t));
+    assert!(
+        speed(t - H) < bound * (1.0 + 1e-5),
+        "θ̇({}) = {}",
+        t - H,
+        speed(t - H)
+    );
+    assert!(t <= t_error, "warning at {t} s, error at {t_error} s");
+}
+
+#[test]
+fn with_stiffening_or_with_warnings_switched_off_nothing_is_warned() {
+    let f = krb_instance(true);
+    assert_eq!(spin_up(&f).0, None);
+    assert_eq!(warnings(&f), Vec::<String>::new());
+
+    let f = krb_instance(false);
+    let category = c"logStatusWarning";
+    let s = unsafe { fmi2SetDebugLogging(f.c, 0, 1, &category.as_ptr()) };
+    assert_eq!(s, OK);
+    assert!(spin_up(&f).0.is_some(), "diverges");
+    assert_eq!(warnings(&f), Vec::<String>::new());
+}

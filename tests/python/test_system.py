@@ -198,11 +198,26 @@ def ssd_parameters(ssp_file):
     return out
 
 
+def communication_point(k, libcosim_clock):
+    """(t, h) of step k as the master passes them.
+
+    libcosim keeps time as an integer count of nanoseconds and passes t = n·1e-9 and
+    h = t₊ − t, both as doubles, so h differs from 1 ms in its last bits (by up to 2.4e-12
+    relative over 30 s); fmpy passes k·H and H.
+    """
+    if not libcosim_clock:
+        return k * H, H
+    step_ns = int(round(H * 1e9))
+    t, t_next = (k * step_ns) / 1e9, ((k + 1) * step_ns) / 1e9
+    return t, t_next - t
+
+
 def lockstep(ssp_file, tmp_path, steps, observe, libcosim_order=True):
     """The SSD's system stepped in-process; returns `observe` = (component, output) per step.
 
     libcosim_order: parameters before setupExperiment, input bindings and outputs exchanged
-    through one initialisation iteration per component (libcosim); otherwise fmpy's
+    through one initialisation iteration per component, libcosim's clock
+    (`communication_point`); otherwise fmpy's
     simulate_ssp order: parameters after setupExperiment, every input connector 0 until the
     first exchange, no exchange before the first step.
     """
@@ -246,9 +261,10 @@ def lockstep(ssp_file, tmp_path, steps, observe, libcosim_order=True):
             exchange()
         seen = []
         for k in range(steps):
+            t, h = communication_point(k, libcosim_order)
             for c in comps.values():
                 c.set(pending[c.name])
-                c.fmu.doStep(k * H, H)
+                c.fmu.doStep(t, h)
                 outputs[c.name] = c.get()
             exchange()
             seen.append(outputs[observe[0]][observe[1]])
@@ -316,11 +332,6 @@ def test_simulate_ssp_runs_the_plant_alone(plant_only_ssp, tmp_path):
     assert_close(result["plant.strain"][:steps], want, "simulate_ssp vs in-process")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="measured: libcosim and the in-process replay of its call order differ by 3.9e-8 "
-    "of the peak in the closed loop (the plant alone agrees to 1e-9); not yet explained",
-)
 def test_libcosim_runs_the_closed_loop(system_ssp, tmp_path):
     steps = 2000
     got = libcosim_run(system_ssp, steps, "plant", "strain")

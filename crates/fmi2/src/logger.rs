@@ -92,7 +92,9 @@ impl Logger {
             callback,
             environment,
             instance_name,
-            enabled: [logging_on; 5],
+            // loggingOn switches the debug categories; status warnings are on until the
+            // master turns them off with fmi2SetDebugLogging (errors always reach it).
+            enabled: [logging_on, logging_on, true, true, true],
             categories,
         }
     }
@@ -128,7 +130,8 @@ impl Logger {
             || self.enabled[Category::ALL.iter().position(|c| *c == category).unwrap()]
     }
 
-    /// Logs `message` under `category` if that category is enabled (errors always are).
+    /// Logs `message` under `category` if that category is enabled (errors always are,
+    /// warnings unless the master switched them off).
     pub fn log(&self, category: Category, message: &str) {
         let Some(callback) = self.callback else {
             return;

@@ -4,7 +4,8 @@
 //! In these coordinates M = I, K = diag(ω²), C = diag(αω² + β), and the rotation's softening
 //! −θ̇²M = −θ̇² I is diagonal too, so without stiffening the modes stay uncoupled. Over an interval
 //! with θ̈ and the actuator moment varying at most linearly, the update is exact when θ̇ is
-//! constant. While θ̇ changes, the interval is cut into substeps of at most `max_substep`, each
+//! constant. While θ̇ changes, the interval is cut into substeps of at most `max_substep` (to
+//! within 1e-9 relative, so that a step a few ulps long keeps its count), each
 //! with θ̇² frozen at its mean over the substep (a second-order, unconditionally stable scheme).
 //! A substep's propagators differ from the resting beam's only by the stiffness shift
 //! δ = −θ̇² (+ θ̇²G), tiny against 1/h² (|δ|h² ≈ 1e-5 at 12 rad/s and 0.25 ms), so they come from
@@ -18,6 +19,7 @@ use nalgebra::{DMatrix, DVector};
 use super::assembly::Beam;
 use super::modes::Modes;
 use super::propagator::{Propagator, PropagatorFit};
+use super::recent::Recent;
 use super::state::LinkState;
 
 /// The excitation over one interval [0, h].
@@ -35,6 +37,15 @@ pub struct Excitation {
 
 /// The default longest substep while the hub speed changes [s].
 pub const MAX_SUBSTEP: f64 = 2.5e-4;
+
+/// The relative excess of h over a multiple of the substep that does not add a substep. A
+/// master's h = t₊ − t differs from the step it means by a few ulps of t, 2.4e-12 of a 1 ms
+/// step at t = 30 s (libcosim): 1e-9 covers t up to ~10⁴ s and is far below any difference a
+/// master means.
+const SUBSTEP_SLACK: f64 = 1e-9;
+
+/// How many substep lengths (and steady keys) keep their propagators (see [`Recent`]).
+const RECENT_KEYS: usize = 16;
 
 /// 3-point Gauss–Legendre on [0, 1]: exact for the quartic θ̇(τ)².
 const GAUSS_3: [(f64, f64); 3] = [
@@ -62,8 +73,11 @@ pub struct ModalIntegrator {
     /// Propagators of the last (substep, mean θ̇²) used, and that key.
     props: Vec<Propagator>,
     props_key: Option<(u64, u64)>,
-    /// Per mode, the propagators' fit in the stiffness shift over one substep length.
-    fits: Vec<PropagatorFit>,
+    /// The steady propagators of the last few (substep, θ̇²) keys, by their bits.
+    steady: Recent<(u64, u64), Vec<Propagator>>,
+    /// Per mode, the propagators' fit in the stiffness shift, for the last few substep
+    /// lengths (by their bits).
+    fits: Recent<u64, Vec<PropagatorFit>>,
     /// Scratch for the modal forcing g₀ + g₁τ, so a step allocates nothing.
     g0: Vec<f64>,
     g1: Vec<f64>,
@@ -105,7 +119,8 @@ impl ModalIntegrator {
             max_substep: MAX_SUBSTEP,
             props: Vec::new(),
             props_key: None,
-            fits: Vec::new(),
+            steady: Recent::new(RECENT_KEYS),
+            fits: Recent::new(RECENT_KEYS),
             g0: vec![0.0; n],
             g1: vec![0.0; n],
         }
@@ -114,6 +129,11 @@ impl ModalIntegrator {
     /// How many modes (= free DOFs) the beam has.
     pub fn mode_count(&self) -> usize {
         self.omega2.len()
+    }
+
+    /// ω² of the resting beam's modes [rad²/s²], lowest first.
+    pub fn eigenvalues(&self) -> &[f64] {
+        &self.omega2
     }
 
     /// Φ: column i is mode i over the free DOFs.
@@ -140,30 +160,33 @@ impl ModalIntegrator {
         if self.props_key == Some(key) {
             return;
         }
+        let (omega2, damping, diagonal) = (&self.omega2, &self.damping, &self.coupling_diagonal);
+        let props = self.steady.get_or_insert_with(key, || {
+            (0..omega2.len())
+                .map(|i| {
+                    let k = omega2[i] + mean_speed2 * (diagonal[i] - 1.0);
+                    Propagator::new(k, damping[i], h)
+                })
+                .collect()
+        });
         self.props.clear();
-        for i in 0..self.omega2.len() {
-            let k = self.omega2[i] + mean_speed2 * (self.coupling_diagonal[i] - 1.0);
-            self.props.push(Propagator::new(k, self.damping[i], h));
-        }
+        self.props.extend_from_slice(props);
         self.props_key = Some(key);
     }
 
     /// Makes `self.props` the propagators for (substep, mean θ̇²) from the fits for that
-    /// substep, fitting anew only when the substep length changes. The result depends on
-    /// (h, mean θ̇²) alone, not on what was cached before.
+    /// substep, fitting anew only for a substep length not among the last few. The result
+    /// depends on (h, mean θ̇²) alone, not on what was cached before.
     fn shift(&mut self, h: f64, mean_speed2: f64) {
-        let n = self.omega2.len();
-        if self.fits.len() != n
-            || self.fits.first().map(|f| f.interval().to_bits()) != Some(h.to_bits())
-        {
-            self.fits = (0..n)
-                .map(|i| PropagatorFit::new(self.omega2[i], self.damping[i], h))
-                .collect();
-        }
+        let (omega2, damping) = (&self.omega2, &self.damping);
+        let fits = self.fits.get_or_insert_with(h.to_bits(), || {
+            (0..omega2.len())
+                .map(|i| PropagatorFit::new(omega2[i], damping[i], h))
+                .collect()
+        });
         self.props.clear();
         self.props.extend(
-            self.fits
-                .iter()
+            fits.iter()
                 .zip(&self.coupling_diagonal)
                 .map(|(fit, g)| fit.at(mean_speed2 * (g - 1.0))),
         );
@@ -176,7 +199,12 @@ impl ModalIntegrator {
         let varying = exc.motor_acceleration != 0.0 || exc.motor_acceleration_rate != 0.0;
         let coupled = self.coupling.is_some() && (state.motor_speed != 0.0 || varying);
         if varying || coupled {
-            (h / self.max_substep).ceil().max(1.0)
+            // A step a few ulps longer than a multiple of the substep (a master that passes
+            // h = t₊ − t as a difference of doubles, as libcosim does) keeps that many
+            // substeps instead of taking one more.
+            (h / self.max_substep * (1.0 - SUBSTEP_SLACK))
+                .ceil()
+                .max(1.0)
         } else {
             1.0
         }

@@ -17,13 +17,14 @@ pub mod motion;
 pub mod newmark;
 pub mod params;
 pub mod propagator;
+pub mod recent;
 pub mod sensor;
 pub mod state;
 
 pub use actuator::PiezoPatch;
 pub use assembly::Beam;
 pub use integrator::{Excitation, ModalIntegrator};
-pub use link::{FlexibleLink, Inputs, Outputs, StepError};
+pub use link::{FlexibleLink, Inputs, Outputs, SoftenedMode, StepError, SOFTENING_MARGIN};
 pub use mesh::{Mesh, Segment};
 pub use modes::Modes;
 pub use newmark::NewmarkIntegrator;

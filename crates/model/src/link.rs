@@ -95,6 +95,23 @@ pub enum StepError {
 /// absurd h, forever.
 pub const MAX_SUBSTEPS: usize = 1_000_000;
 
+/// How close to a mode's divergence speed the hub may spin, without geometric stiffening,
+/// before [`FlexibleLink::softened_mode`] names the mode: within 10 % of ω_i.
+pub const SOFTENING_MARGIN: f64 = 0.1;
+
+/// A mode that the rotation has brought near its divergence (see
+/// [`FlexibleLink::softened_mode`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SoftenedMode {
+    /// The mode's number, 1 for the lowest.
+    pub mode: usize,
+    /// Its circular frequency on the resting beam, ω_i [rad/s]: the hub speed at which it
+    /// diverges.
+    pub divergence_speed: f64,
+    /// The hub speed |θ̇| that came near it [rad/s].
+    pub motor_speed: f64,
+}
+
 /// A state that does not belong to this model.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum StateMismatch {
@@ -212,6 +229,31 @@ impl FlexibleLink {
     pub fn natural_frequencies(&self, motor_speed: f64) -> Vec<f64> {
         Modes::try_at_speed(&self.beam, motor_speed, self.params.geometric_stiffening)
             .map_or_else(Vec::new, |m| m.frequencies_hz)
+    }
+
+    /// The lowest mode whose divergence speed the hub speed `motor_speed` has come within
+    /// [`SOFTENING_MARGIN`] of, when the model has no geometric stiffening; None otherwise.
+    ///
+    /// Without stiffening, the rotating frame's softening −θ̇²M makes mode i's stiffness
+    /// ω_i² − θ̇² in mass-normalised coordinates (docs/MODEL.md, "Equation of motion"), so the
+    /// mode stops oscillating at |θ̇| = ω_i and grows without bound beyond it. The modes are
+    /// sorted, so this is mode 1 whenever any mode is near.
+    pub fn softened_mode(&self, motor_speed: f64) -> Option<SoftenedMode> {
+        if self.params.geometric_stiffening {
+            return None;
+        }
+        let speed = motor_speed.abs();
+        let near = |w2: f64| speed >= (1.0 - SOFTENING_MARGIN) * w2.max(0.0).sqrt();
+        let i = self
+            .integrator
+            .eigenvalues()
+            .iter()
+            .position(|&w2| near(w2))?;
+        Some(SoftenedMode {
+            mode: i + 1,
+            divergence_speed: self.integrator.eigenvalues()[i].sqrt(),
+            motor_speed: speed,
+        })
     }
 
     /// Frequencies at the initial hub speed: the FMU's calculated parameters.
