@@ -1,5 +1,6 @@
 //! Speed of the beam model: one communication step, steady and during a move, on Model II
-//! (22 elements) and refined ×10 (220 elements); a whole 90° move; the 30 s scenario (a fast
+//! (22 elements) and refined ×10 (220 elements), and with the step sizes of a nanosecond
+//! clock (libcosim's); a whole 90° move; the 30 s scenario (a fast
 //! move, then free vibration with the actuator driven from the gauge); and the cost of
 //! building the model. `cargo bench --bench model` prints the medians.
 // criterion_group! and criterion_main! define functions that cannot carry doc comments.
@@ -55,7 +56,7 @@ fn steps(c: &mut Criterion) {
             })
         });
         // Hub accelerating: θ̇² changes within the step, so it is cut into substeps whose
-        // propagators are computed afresh.
+        // propagators change with it.
         let mut link = model(refinement);
         let moving = Inputs {
             motor_acceleration: 1e-3,
@@ -72,6 +73,29 @@ fn steps(c: &mut Criterion) {
             },
         );
     }
+    // The same accelerating step with h = t₊ − t from a nanosecond clock near t = 30 s, as
+    // libcosim passes it: 1 ms to within a few ulps, changing on two steps in three.
+    let clock: Vec<f64> = (30_000..31_000_u64)
+        .map(|k| (k * 1_000_000) as f64 / 1e9)
+        .collect();
+    let sizes: Vec<f64> = clock.windows(2).map(|t| t[1] - t[0]).collect();
+    let mut link = model(1);
+    let moving = Inputs {
+        motor_acceleration: 1e-3,
+        actuator_voltage: 20.0,
+        ..Inputs::default()
+    };
+    let mut k = 0;
+    c.bench_function(
+        "step 1 ms from a nanosecond clock, 22 elements, accelerating",
+        |b| {
+            b.iter(|| {
+                k = (k + 1) % sizes.len();
+                link.advance(black_box(sizes[k]), &moving).unwrap();
+                black_box(link.outputs(moving.actuator_voltage).strain)
+            })
+        },
+    );
 }
 
 /// Runs `steps` steps of 1 ms from rest: the move's θ̈ held over each step, the actuator

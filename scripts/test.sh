@@ -6,8 +6,8 @@
 # It checks for what it needs and says precisely what is missing (scripts/prerequisites.sh; as
 # root on Debian it installs the system packages itself), makes .venv with
 # tests/python/requirements.txt when that is absent or out of date, installs fmi-sim, runs
-# `cargo test --workspace`, packs the FMU with `cargo fmu build`, runs the reduced leak and
-# memory checks, and runs pytest on tests/python. The last lines it prints are pytest's summary;
+# `cargo test --workspace --release`, packs the FMUs with `cargo fmu build`, runs the reduced
+# leak and memory checks, and runs pytest on tests/python. The last lines it prints are pytest's summary;
 # any failure, and a pytest run that collected no test (exit code 5), makes it exit non-zero.
 set -euo pipefail
 
@@ -42,8 +42,11 @@ cargo install fmi-sim --version 0.7.0 --locked --debug --quiet
 export FLEXIBLE_LINK_PIEZO_REQUIRE_FMI_SIM=1
 
 # ---- the tests -------------------------------------------------------------------------------
-say "cargo test --workspace"
-cargo test --workspace
+# In the release profile: the tests then run the optimised code that ships, and the test build
+# shares every dependency with the release builds that the packing tests, `cargo fmu build` and
+# the memory check need (a dev-profile test build compiled them all a second time).
+say "cargo test --workspace --release"
+cargo test --workspace --release
 
 say "cargo fmu build"
 cargo fmu build

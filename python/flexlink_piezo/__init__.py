@@ -1,6 +1,8 @@
 """Parameter studies of the FlexibleLinkPiezo FMU with fmpy, serially or on dask.distributed.
 
 * `run`: one closed-loop simulation of the packed plant FMU, as a pandas DataFrame.
+* `run_system`: one run of FlexibleLinkSystem.ssp's three FMUs (motion profile, plant,
+  controller), with the archive's bindings and overrides by "component.variable".
 * `metrics`: peak strain, 2 % settling, residual RMS, voltage and saturation of a run.
 * `sweep`: a grid of points on a dask.distributed cluster, results as a DataFrame (and Parquet).
 """
@@ -13,12 +15,15 @@ from .moves import BangBangMove, CycloidalMove, make_move
 from .plant import COLUMNS, Plant, PlantInstance, SimulationError, default_fmu
 from .scenario import SCENARIO_KEYS, Scenario
 from .sweep import grid_points, run_points, sweep, sweep_serial
+from .system import ControllerUnit, MotionUnit, default_ssp, read_system, run_system
 
 __all__ = [
     "BangBangMove",
     "COLUMNS",
+    "ControllerUnit",
     "CycloidalMove",
     "METRICS",
+    "MotionUnit",
     "PController",
     "Plant",
     "PlantInstance",
@@ -26,11 +31,14 @@ __all__ = [
     "Scenario",
     "SimulationError",
     "default_fmu",
+    "default_ssp",
     "grid_points",
     "make_move",
     "metrics",
+    "read_system",
     "run",
     "run_points",
+    "run_system",
     "sweep",
     "sweep_serial",
 ]

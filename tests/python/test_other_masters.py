@@ -14,8 +14,9 @@ fmi-sim applies the value before the jump (its co-simulation loop interpolates w
 after_event = false), fmpy the value after it. The move below is continuous, so it does not
 arise there; test_a_jump_on_a_communication_point_is_read_one_step_later_by_fmi_sim shows it.
 
-Without fmi-sim on PATH (or in ~/.cargo/bin) these tests skip and say so, unless
-FLEXIBLE_LINK_PIEZO_REQUIRE_FMI_SIM=1 (set by scripts/test.sh), where they fail instead.
+Without fmi-sim on PATH (or in $CARGO_HOME/bin, ~/.cargo/bin by default) these tests skip and
+say so, unless FLEXIBLE_LINK_PIEZO_REQUIRE_FMI_SIM=1 (set by scripts/test.sh), where they fail
+instead.
 """
 
 import os
@@ -39,8 +40,10 @@ def fmi_sim_path():
     found = shutil.which("fmi-sim")
     if found:
         return found
-    home = Path.home() / ".cargo" / "bin" / "fmi-sim"
-    return str(home) if home.is_file() else None
+    # Where `cargo install` puts it when ~/.cargo/bin is not on PATH.
+    cargo_home = Path(os.environ.get("CARGO_HOME", Path.home() / ".cargo"))
+    installed = cargo_home / "bin" / "fmi-sim"
+    return str(installed) if installed.is_file() else None
 
 
 @pytest.fixture(scope="module")

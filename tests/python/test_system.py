@@ -376,3 +376,89 @@ def test_fmpy_validates_the_controller_and_motion_fmus(fmu_file, name):
     assert path.is_file(), f"{path} was not packed"
     problems = validate_fmu(str(path))
     assert problems == [], "\n".join(problems)
+
+
+# ------------------------------------------------------------------ flexlink_piezo.run_system
+
+
+def zero_delay_loop(ssp_file, tmp_path, steps, overrides=None):
+    """The system stepped in-process, the controller's feedthrough closed within each step:
+    at t, the motion profile's θ̈ and the controller's voltage for the plant's strain at t
+    drive the plant over [t, t + H]. Returns the plant's strain after each step."""
+    ssd = read_ssd(str(ssp_file), validate=False)
+    unpacked = ssp_resources(ssp_file, tmp_path)
+    params = ssd_parameters(ssp_file)
+    for key, value in (overrides or {}).items():
+        component, name = key.split(".")
+        params[component][name] = value
+    comps = {e.name: Component(e, unpacked, params.get(e.name, {})) for e in ssd.system.elements}
+    motion, plant, controller = comps["motion"], comps["plant"], comps["controller"]
+    try:
+        for c in comps.values():
+            c.fmu.setupExperiment(startTime=0.0)
+            c.fmu.enterInitializationMode()
+            c.set(c.parameters)
+            c.fmu.exitInitializationMode()
+        strain = plant.get()["strain"]
+        seen = []
+        for k in range(steps):
+            controller.set({"strain": strain})
+            plant.set({"motor_acceleration": motion.get()["motor_acceleration"],
+                       "actuator_voltage": controller.get()["actuator_voltage"]})
+            for c in comps.values():
+                c.fmu.doStep(k * H, H)
+            strain = plant.get()["strain"]
+            seen.append(strain)
+        return np.array(seen)
+    finally:
+        for c in comps.values():
+            c.fmu.terminate()
+            c.fmu.freeInstance()
+
+
+def test_run_system_is_the_zero_delay_loop_of_the_three_fmus(system_ssp, tmp_path):
+    fl = pytest.importorskip("flexlink_piezo")
+    steps = 1500
+    df = fl.run_system(system_ssp, stop_time=steps * H)
+    want = zero_delay_loop(system_ssp, tmp_path, steps)
+    assert len(df) == steps + 1
+    np.testing.assert_array_equal(df["strain"].to_numpy()[1:], want)
+    # The showcase's PPF loop saturates the ±150 V driver during the move.
+    assert df["actuator_voltage"].abs().max() == pytest.approx(150.0)
+
+
+def test_run_system_open_loop_is_the_plant_under_the_same_move(system_ssp):
+    """With the PPF gain at 0 the system is the plant alone under the motion profile: the
+    same bang-bang move from the package's own Python moves gives the same strain."""
+    fl = pytest.importorskip("flexlink_piezo")
+    params = ssd_parameters(system_ssp)
+    move = params["motion"]
+    motion_md = fmpy.read_model_description(str(_target_dir() / "fmu" / "MotionProfile.fmu"))
+    [profile] = [v.start for v in motion_md.modelVariables if v.name == "profile"]
+    assert int(move.get("profile", profile)) == 2, "the showcase move is a bang-bang"
+    opened = fl.run_system(system_ssp, {"controller.ppf_gain": 0.0}, stop_time=1.0)
+    assert (opened["actuator_voltage"] == 0.0).all()
+    plant_fmu = _target_dir() / "fmu" / "FlexibleLinkPiezo.fmu"
+    alone = fl.run(fmu=plant_fmu, parameters=params["plant"], stop_time=1.0,
+                   move=fl.BangBangMove(move["angle"], move["duration"]))
+    peak = alone["strain"].abs().max()
+    err = (opened["strain"] - alone["strain"]).abs().max()
+    assert err <= 1e-12 * peak, f"{err / peak:.2e} of the peak"
+
+
+def test_run_system_damps_what_the_open_loop_leaves_ringing(system_ssp):
+    fl = pytest.importorskip("flexlink_piezo")
+    duration = ssd_parameters(system_ssp)["motion"]["duration"]
+    closed = fl.metrics(fl.run_system(system_ssp), move_end=duration)
+    opened = fl.metrics(fl.run_system(system_ssp, {"controller.ppf_gain": 0.0}),
+                        move_end=duration)
+    assert closed["residual_rms_strain"] < 0.5 * opened["residual_rms_strain"], (closed, opened)
+    assert closed["settling_time"] < 0.2 * opened["settling_time"], (closed, opened)
+
+
+def test_run_system_refuses_a_parameter_without_its_component(system_ssp):
+    fl = pytest.importorskip("flexlink_piezo")
+    with pytest.raises(ValueError, match="component.variable"):
+        fl.run_system(system_ssp, {"ppf_gain": 1.0})
+    with pytest.raises(ValueError, match="not a parameter"):
+        fl.run_system(system_ssp, {"controller.no_such_gain": 1.0})

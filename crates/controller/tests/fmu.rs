@@ -2,15 +2,24 @@
 //! the current strain, whole-sample steps and the refusal of others, agreement with the
 //! library's controller, bad parameters refused by name, FMU states.
 
-mod fmi_common;
-
 use std::ffi::CString;
 use std::ptr::null_mut;
 
 use flexible_link_controller::description::{vr, GUID};
 use flexible_link_controller::*;
 use fmi2_export::fmi_sys::fmi2::*;
-use fmi_common::{callbacks, messages, ERROR, OK};
+use fmi2_recorder::callbacks;
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
+const ERROR: fmi2Status = fmi2Status_fmi2Error;
+
+/// The texts of the messages instance `name` logged so far.
+fn messages(name: &str) -> Vec<String> {
+    fmi2_recorder::messages(name)
+        .into_iter()
+        .map(|m| m.text)
+        .collect()
+}
 
 struct Fmu {
     c: fmi2Component,
@@ -18,6 +27,7 @@ struct Fmu {
 
 impl Fmu {
     fn new(name: &str) -> Fmu {
+        fmi2_recorder::watch(name);
         let cb = callbacks();
         let c_name = CString::new(name).unwrap();
         let guid = CString::new(GUID).unwrap();

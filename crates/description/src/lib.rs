@@ -7,12 +7,15 @@
 //! - [`codegen`]: the Rust source each FMU's build script writes from its description: the
 //!   GUID, the model identifier, the log categories, one constant per value reference and the
 //!   variable table. The FMI glue names variables only through these, so an FMU's XML and its
-//!   code cannot drift apart.
+//!   code cannot drift apart;
+//! - [`build_script`]: the build script every FMU crate runs, over the two above.
 
+pub mod build_script;
 pub mod codegen;
 pub mod guid;
 pub mod reader;
 
+pub use build_script::write_model_description;
 pub use codegen::{check_for_export, generate};
 pub use guid::{blank_guid, content_guid};
 pub use reader::{DefaultExperiment, DescriptionError, ModelDescription, Variable};

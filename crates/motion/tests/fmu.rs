@@ -3,15 +3,24 @@
 //! FMU's motor_speed at every communication point; bad parameters are refused by name; FMU
 //! states restore time and outputs.
 
-mod fmi_common;
-
 use std::ffi::CString;
 use std::ptr::null_mut;
 
 use fmi2_export::fmi_sys::fmi2::*;
-use fmi_common::{callbacks, messages, ERROR, OK};
+use fmi2_recorder::callbacks;
 use motion_profile::description::{vr, GUID};
 use motion_profile::*;
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
+const ERROR: fmi2Status = fmi2Status_fmi2Error;
+
+/// The texts of the messages instance `name` logged so far.
+fn messages(name: &str) -> Vec<String> {
+    fmi2_recorder::messages(name)
+        .into_iter()
+        .map(|m| m.text)
+        .collect()
+}
 
 struct Fmu {
     c: fmi2Component,
@@ -19,6 +28,7 @@ struct Fmu {
 
 impl Fmu {
     fn new(name: &str) -> Fmu {
+        fmi2_recorder::watch(name);
         let cb = callbacks();
         let c_name = CString::new(name).unwrap();
         let guid = CString::new(GUID).unwrap();

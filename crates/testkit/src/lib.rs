@@ -12,8 +12,10 @@ pub mod fuzz;
 pub mod master;
 pub mod packed;
 pub mod physics;
-pub mod recorder;
 pub mod state_format;
+
+/// The master's logger and what it recorded (the plant-free crate `fmi2-recorder`).
+pub use fmi2_recorder as recorder;
 
 pub use master::{Fmu, ERROR, OK, OUTPUTS};
 pub use recorder::Message;

@@ -1,4 +1,5 @@
-//! The master's logger: fmi-sys's variadic C callback, which formats each message with the C
+//! The master's logger for in-process tests of any of the project's FMUs (it links none of
+//! them): fmi-sys's variadic C callback, which formats each message with the C
 //! library's `vsnprintf` exactly as a C master would, and a `log::Log` that keeps what it
 //! forwards, per instance name.
 //!
