@@ -7,6 +7,7 @@ mod plot;
 mod signal;
 mod sim;
 mod studies;
+mod system;
 
 use crate::build;
 use crate::importer::Fmu;

@@ -1,4 +1,4 @@
-//! The paper's six studies, each through the packed FMU (mode shapes excepted: the FMU does
+//! The paper's six studies and a seventh comparing controllers, each through the packed FMU (mode shapes excepted: the FMU does
 //! not expose them, so study 1 takes them from the `flexible-link-piezo` library). One file per
 //! study; this module holds what several share (the parameter sets' order, the drivers, the
 //! report context) and runs them in order.
@@ -9,14 +9,17 @@
 
 mod campbell;
 mod control;
+mod controllers;
 mod free_vibration;
 mod gains;
+mod laws;
 mod modes;
 mod moves;
 pub mod paper;
 
 use super::output::{transpose, write_csv, Table};
 use super::plot::{self, Panel};
+use super::system::System;
 use crate::importer::Fmu;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -105,7 +108,7 @@ fn xy(t: &[f64], y: &[f64], scale: f64, t_max: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Runs studies 1–6 and writes `out/report.md`; returns the terminal summary.
+/// Runs studies 1–7 and writes `out/report.md`; returns the terminal summary.
 pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Result<String, String> {
     let mut cx = Ctx {
         fmu,
@@ -143,6 +146,19 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
     gains::study(&mut cx, primary, fast[CALIBRATED], started)?;
     progress("study 6: Campbell diagram", started);
     campbell::study(&mut cx, primary, fast[CALIBRATED])?;
+    progress("study 7: controllers through the three FMUs", started);
+    let beside = fmu_path.parent().unwrap_or(Path::new("."));
+    match System::open(fmu, beside) {
+        Ok(system) => controllers::study(&mut cx, &system, &sets, started)?,
+        Err(e) => {
+            let _ = write!(
+                cx.report,
+                "## 7. Which controller, and how much better\n\nNot run: the controller and \
+                 motion FMUs are not beside the plant's ({e}); `cargo fmu build` packs all \
+                 three.\n\n"
+            );
+        }
+    }
 
     let _ = write!(
         cx.report,

@@ -1,0 +1,426 @@
+//! Study 7: which controller, and how much better: open loop, P, strain rate and PPF closed
+//! around the plant through the three packed FMUs (motion → plant → controller → plant), on
+//! the fast 90° moves, for both parameter sets; then the actuator authority d₁·E_max a PPF
+//! loop needs to cut the bang-bang move's peak by the paper's 22 % and 46 %.
+
+use super::laws::{self, Law, LoopModes};
+use super::{us, xy, Ctx, V_MAX};
+use crate::demo::output::{fmt, fmt_opt, Table};
+use crate::demo::plot::{Panel, Series, GREY, PALETTE};
+use crate::demo::sim::ParamSet;
+use crate::demo::system::{Case, LoopTrace, Move, System};
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+use std::time::Instant;
+
+/// The reference actuator: d₁ [N·m/V] (the plant FMU's default).
+pub const D1: f64 = 1e-3;
+/// How long each comparison run lasts [s]: the open loop of the calibrated set needs ~20 s to
+/// settle to 2 % of its peak.
+const RUN_TIME: f64 = 30.0;
+/// The fast moves: 90° in 0.3 s.
+pub const MOVES: [Move; 2] = [
+    Move {
+        key: "bangbang",
+        name: "bang-bang 0.3 s",
+        profile: 2,
+        angle: PI / 2.0,
+        duration: 0.3,
+    },
+    Move {
+        key: "cycloidal",
+        name: "cycloidal 0.3 s",
+        profile: 1,
+        angle: PI / 2.0,
+        duration: 0.3,
+    },
+];
+/// The peak cuts the authority is sought for [%] (the paper's range of measured cuts).
+const CUTS: [f64; 2] = [22.0, 46.0];
+/// Authority factors of the sweep (× d₁·E_max = 1e-3 N·m/V × 150 V).
+const AUTHORITY: [f64; 10] = [1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0];
+/// How long each sweep run lasts [s]: the peak comes during the move or just after.
+const SWEEP_TIME: f64 = 2.0;
+
+/// A bang-bang or cycloidal result for the verdict: (set, move, law, peak, residual RMS,
+/// settling time).
+type Outcome = (String, &'static str, String, f64, f64, Option<f64>);
+
+/// One row of the comparison.
+struct Row {
+    peak: f64,
+    settling: Option<f64>,
+    rms: f64,
+    voltage: f64,
+    saturated: f64,
+    trace: LoopTrace,
+}
+
+fn measure(system: &System, set: &ParamSet, mv: Move, law: &Law) -> Result<Row, String> {
+    let tr = system.run(&Case {
+        set,
+        motion: mv,
+        controller: law.values.clone(),
+        piezo_constant: D1,
+        voltage_limit: V_MAX,
+        duration: RUN_TIME,
+    })?;
+    if let Some(f) = &tr.failure {
+        return Err(format!("{} on {}: {f}", law.name, set.name));
+    }
+    Ok(Row {
+        peak: tr.peak(),
+        settling: tr.settling_time(),
+        rms: tr.residual_rms(mv.duration),
+        voltage: tr.peak_voltage(),
+        saturated: tr.saturated_time(V_MAX),
+        trace: tr,
+    })
+}
+
+fn stable(r: f64) -> String {
+    format!("{} ({r:.6})", if r < 1.0 { "yes" } else { "**no**" })
+}
+
+/// The first authority factor at which `cut` [%] is reached, by linear interpolation of the cut
+/// in ln(factor) between the sweep's points; None if the sweep never reaches it.
+fn crossing(points: &[(f64, f64)], cut: f64) -> Option<f64> {
+    if points.first().is_some_and(|p| p.1 >= cut) {
+        return Some(points[0].0);
+    }
+    points.windows(2).find_map(|w| {
+        let ((s0, c0), (s1, c1)) = (w[0], w[1]);
+        (c0 < cut && c1 >= cut).then(|| {
+            let u = (cut - c0) / (c1 - c0);
+            (s0.ln() + u * (s1.ln() - s0.ln())).exp()
+        })
+    })
+}
+
+pub(super) fn study(
+    cx: &mut Ctx,
+    system: &System,
+    sets: &[ParamSet],
+    started: Instant,
+) -> Result<(), String> {
+    let _ = write!(
+        cx.report,
+        "## 7. Which controller, and how much better\n\n\
+         The loop closed through the three packed FMUs: `MotionProfile.fmu` gives \
+         `motor_acceleration` (the mean over the coming 1 ms step), the plant's `strain` goes to \
+         `FlexibleLinkController.fmu`, whose `actuator_voltage` (it depends directly on the \
+         strain, as its description declares) goes back to the plant in the same communication \
+         point; then all three step 1 ms. d₁ = {D1} N·m/V and |E| ≤ {V_MAX} V in plant and \
+         controller. Runs last {RUN_TIME} s.\n\n\
+         **Tuning rule.** {}\n\n\
+         **Columns.** ζ₁: the least damping ratio of the sampled closed loop's poles near mode 1 \
+         (f₁/3 … 2f₁), from the eigenvalues of the plant's exact discrete model (Φ, Γ, C at 1 ms, \
+         `model::linear`) closed with the controller FMU's filter, identified from its impulse \
+         response. Peak: max |ε|. 2 % settling: the last time |ε| exceeds 2 % of the run's own \
+         peak. Residual RMS: ε over [T, T + 2 s], T the move's end. Saturation: time at \
+         |E| = {V_MAX} V. Stable: spectral radius of the sampled loop < 1, with no sample and \
+         with one sample of loop delay (a master that exchanges values only after stepping \
+         both).\n\n",
+        laws::TUNING_RULE
+    );
+    let mut t = Table::new(&[
+        "set",
+        "move",
+        "law",
+        "ζ₁",
+        "peak |ε| [µε]",
+        "2% settling [s]",
+        "residual RMS [µε]",
+        "max |E| [V]",
+        "saturated [s]",
+        "stable, delay 0 (ρ)",
+        "stable, delay 1 (ρ)",
+    ]);
+    let mut panels = Vec::new();
+    // Per (set, move): (law, peak, residual RMS, settling), open loop first.
+    let mut summary: Vec<Outcome> = Vec::new();
+    for set in sets.iter().rev() {
+        let f1 = system.plant_f1(set)?;
+        let set_laws = laws::laws(f1);
+        let mut panel = Panel::new(
+            format!(
+                "{}: bang-bang 90° in 0.3 s, through the three FMUs",
+                set.name
+            ),
+            "time t [s]",
+            "gauge strain ε [µε]",
+        );
+        for (i, law) in set_laws.iter().enumerate() {
+            let lm: LoopModes = laws::loop_modes(system, set, law, D1, V_MAX, f1)?;
+            for mv in MOVES {
+                let r = measure(system, set, mv, law)?;
+                t.row(vec![
+                    set.name.into(),
+                    mv.name.into(),
+                    law.name.clone(),
+                    fmt(lm.zeta1, 3),
+                    fmt(us(r.peak), 1),
+                    fmt_opt(r.settling, 2, &format!("> {RUN_TIME}")),
+                    fmt(us(r.rms), 1),
+                    fmt(r.voltage, 0),
+                    fmt(r.saturated, 3),
+                    stable(lm.radius0),
+                    stable(lm.radius1),
+                ]);
+                if mv.key == "bangbang" {
+                    let name = format!("controllers_{}_{}.csv", set.key, law.key);
+                    let n = r.trace.t.len().min(((mv.duration + 3.0) / 1e-3) as usize);
+                    cx.csv(
+                        &name,
+                        &["t_s", "strain", "voltage_V"],
+                        &[&r.trace.t[..n], &r.trace.strain[..n], &r.trace.voltage[..n]],
+                    )?;
+                    panel.series.push(Series::line(
+                        format!("{} (peak {:.0} µε)", law.name, us(r.peak)),
+                        xy(&r.trace.t, &r.trace.strain, 1e6, mv.duration + 2.0),
+                        if i == 0 { GREY } else { PALETTE[i - 1] },
+                    ));
+                }
+                summary.push((
+                    set.name.to_string(),
+                    mv.name,
+                    law.name.clone(),
+                    r.peak,
+                    r.rms,
+                    r.settling,
+                ));
+            }
+        }
+        panels.push(panel);
+        super::progress(&format!("  controllers: {} set done", set.name), started);
+    }
+    cx.table("7. Controllers through the three FMUs", &t);
+    cx.plot("controllers.png", &panels, 1100, 900)?;
+    let _ = write!(
+        cx.report,
+        "![controllers](controllers.png)\n\nCSV: `controllers_<set>_<law>.csv` (bang-bang move, \
+         the first 3.3 s).\n\n"
+    );
+    let mut verdict = Vec::new();
+    for set in sets.iter().rev() {
+        for mv in MOVES {
+            let rows: Vec<_> = summary
+                .iter()
+                .filter(|r| r.0 == set.name && r.1 == mv.name)
+                .collect();
+            let Some(open) = rows.first() else { continue };
+            let by = |key: fn(&&&Outcome) -> f64| {
+                rows.iter().skip(1).min_by(|a, b| key(a).total_cmp(&key(b)))
+            };
+            if let (Some(quiet), Some(low)) = (by(|r| r.4), by(|r| r.3)) {
+                verdict.push(format!(
+                    "{}, {}: the least residual vibration with {} ({:.1} µε RMS against {:.1} \
+                     open loop, {:.1}× less; settles to 2% in {} s against {} s), the lowest \
+                     peak with {} ({:.0} µε against {:.0}, {:+.1}%)",
+                    set.name,
+                    mv.name,
+                    quiet.2,
+                    us(quiet.4),
+                    us(open.4),
+                    open.4 / quiet.4,
+                    fmt_opt(quiet.5, 2, "—"),
+                    fmt_opt(open.5, 2, "—"),
+                    low.2,
+                    us(low.3),
+                    us(open.3),
+                    (low.3 / open.3 - 1.0) * 100.0
+                ));
+            }
+        }
+    }
+    let _ = write!(
+        cx.report,
+        "**Which controller.** {}. The P law only stiffens mode 1 (ζ₁ falls below the open \
+         loop's) and with one sample of delay Kp = 1000 N·m is unstable; no law cuts the \
+         forced first peak much at this authority (below).\n\n",
+        verdict.join("; ")
+    );
+    authority(cx, system, sets, started)
+}
+
+/// How the PPF gain follows the authority factor s in the sweep.
+#[derive(Clone, Copy, PartialEq)]
+enum GainRule {
+    /// Gp = s × [`laws::PPF_GAIN`]: the same voltage asked for, s times the moment.
+    Scaled,
+    /// Gp = [`laws::PPF_GAIN`]: the same linear loop, only the saturation moves.
+    Fixed,
+}
+
+impl GainRule {
+    fn name(self) -> &'static str {
+        match self {
+            GainRule::Scaled => "Gp ∝ authority",
+            GainRule::Fixed => "Gp fixed",
+        }
+    }
+
+    fn gain(self, s: f64) -> f64 {
+        match self {
+            GainRule::Scaled => s,
+            GainRule::Fixed => 1.0,
+        }
+    }
+}
+
+/// The authority sweep on the bang-bang move.
+fn authority(
+    cx: &mut Ctx,
+    system: &System,
+    sets: &[ParamSet],
+    started: Instant,
+) -> Result<(), String> {
+    let mv = MOVES[0];
+    let base = D1 * V_MAX;
+    let _ = write!(
+        cx.report,
+        "### Actuator authority for the paper's cuts\n\n\
+         How much moment d₁·E_max a damping controller needs to cut the bang-bang move's peak \
+         |ε| by {}% and {}% (the range of the paper's measured cuts): PPF as tuned above, \
+         d₁ = s × {D1} N·m/V in plant and controller, E_max = {V_MAX} V, for s = {}; the gain \
+         either scaled with the authority, Gp = s × {} N·m (the same voltage asked for, s times \
+         the moment: the rule asked for), or fixed (the same linear loop; only the driver's \
+         saturation moves). Today's authority is s = 1: {base} N·m. A cut is interpolated \
+         linearly in ln s between the sweep's points, over the points where the sampled loop is \
+         stable; each run lasts {SWEEP_TIME} s. ρ: spectral radius of the sampled loop, no \
+         delay.\n\n",
+        CUTS[0],
+        CUTS[1],
+        AUTHORITY
+            .iter()
+            .map(|s| format!("{s}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        laws::PPF_GAIN,
+    );
+    let mut t = Table::new(&[
+        "set",
+        "gain",
+        "s",
+        "d₁·E_max [N·m]",
+        "peak |ε| [µε]",
+        "cut [%]",
+        "ρ",
+    ]);
+    let mut findings = Vec::new();
+    let mut curves = Panel::new(
+        "PPF on the bang-bang move: peak cut against actuator authority",
+        "authority d₁·E_max [N·m]",
+        "cut of the peak |ε| [%]",
+    );
+    let mut colour = 0;
+    for set in sets.iter().rev() {
+        let f1 = system.plant_f1(set)?;
+        let run = |s: f64, gain: f64| -> Result<LoopTrace, String> {
+            system.run(&Case {
+                set,
+                motion: mv,
+                controller: (s > 0.0).then(|| laws::ppf(f1, gain).values).flatten(),
+                piezo_constant: D1 * s.max(1.0),
+                voltage_limit: V_MAX,
+                duration: SWEEP_TIME,
+            })
+        };
+        let open = run(0.0, 0.0)?.peak();
+        for rule in [GainRule::Scaled, GainRule::Fixed] {
+            let mut points = Vec::new();
+            for s in AUTHORITY {
+                let law = laws::ppf(f1, rule.gain(s));
+                let lm = laws::loop_modes(system, set, &law, D1 * s, V_MAX, f1)?;
+                let tr = run(s, rule.gain(s))?;
+                let cut = if tr.failure.is_some() {
+                    f64::NAN
+                } else {
+                    (1.0 - tr.peak() / open) * 100.0
+                };
+                t.row(vec![
+                    set.name.into(),
+                    rule.name().into(),
+                    format!("{s}"),
+                    fmt(s * base, 3),
+                    fmt(us(tr.peak()), 1),
+                    fmt(cut, 1),
+                    fmt(lm.radius0, 6),
+                ]);
+                if s == 1.0 && rule == GainRule::Scaled {
+                    findings.push(format!(
+                        "{}: today, PPF {} the peak by {:.1}% ({:.0} → {:.0} µε)",
+                        set.name,
+                        if cut < 0.0 { "raises" } else { "lowers" },
+                        cut.abs(),
+                        us(open),
+                        us(tr.peak())
+                    ));
+                }
+                if cut.is_finite() && lm.radius0 < 1.0 {
+                    points.push((s, cut));
+                }
+            }
+            curves.series.push(
+                Series::line(
+                    format!("{}, {}", set.name, rule.name()),
+                    points.iter().map(|(s, c)| (s * base, *c)).collect(),
+                    PALETTE[colour],
+                )
+                .dots(),
+            );
+            colour += 1;
+            let best = points
+                .iter()
+                .copied()
+                .fold(
+                    (0.0, f64::NEG_INFINITY),
+                    |b, p| if p.1 > b.1 { p } else { b },
+                );
+            for cut in CUTS {
+                findings.push(match crossing(&points, cut) {
+                    Some(s) => format!(
+                        "{}, {}: a {cut}% cut needs d₁·E_max ≈ {:.3} N·m ({:.2}× today's)",
+                        set.name,
+                        rule.name(),
+                        s * base,
+                        s
+                    ),
+                    None => format!(
+                        "{}, {}: no authority up to {:.2} N·m cuts the peak by {cut}% (the \
+                         sweep's best is {:.1}% at {:.2} N·m)",
+                        set.name,
+                        rule.name(),
+                        AUTHORITY[AUTHORITY.len() - 1] * base,
+                        best.1,
+                        best.0 * base
+                    ),
+                });
+            }
+        }
+        super::progress(&format!("  authority: {} set done", set.name), started);
+    }
+    cx.table("7b. Authority sweep (PPF, bang-bang move)", &t);
+    cx.plot("controllers_authority.png", &[curves], 1000, 600)?;
+    let _ = write!(
+        cx.report,
+        "![authority](controllers_authority.png)\n\n**Authority needed.** {}. So the \
+         paper's 22–46 % cuts are not to be had at today's authority ({base} N·m).\n\n",
+        findings.join("; ")
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::crossing;
+
+    #[test]
+    fn crossing_interpolates_in_the_log_of_the_factor() {
+        let pts = [(1.0, 10.0), (4.0, 30.0), (8.0, 20.0)];
+        // Halfway from 10 to 30 is halfway in ln s from 1 to 4: s = 2.
+        assert!((crossing(&pts, 20.0).unwrap() - 2.0).abs() < 1e-12);
+        assert_eq!(crossing(&pts, 5.0), Some(1.0));
+        assert_eq!(crossing(&pts, 31.0), None);
+    }
+}
