@@ -43,8 +43,8 @@ const AUTHORITY: [f64; 10] = [1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.
 const SWEEP_TIME: f64 = 2.0;
 
 /// A bang-bang or cycloidal result for the verdict: (set, move, law, peak, residual RMS,
-/// settling time).
-type Outcome = (String, &'static str, String, f64, f64, Option<f64>);
+/// settling time, whether the sampled loop is stable with no delay).
+type Outcome = (String, &'static str, String, f64, f64, Option<f64>, bool);
 
 /// One row of the comparison.
 struct Row {
@@ -188,6 +188,7 @@ pub(super) fn study(
                     r.peak,
                     r.rms,
                     r.settling,
+                    lm.radius0 < 1.0,
                 ));
             }
         }
@@ -210,11 +211,15 @@ pub(super) fn study(
                 .collect();
             let Some(open) = rows.first() else { continue };
             let by = |key: fn(&&&Outcome) -> f64| {
-                rows.iter().skip(1).min_by(|a, b| key(a).total_cmp(&key(b)))
+                // Only loops that are stable: an unstable one rings in a limit cycle.
+                rows.iter()
+                    .skip(1)
+                    .filter(|r| r.6)
+                    .min_by(|a, b| key(a).total_cmp(&key(b)))
             };
             if let (Some(quiet), Some(low)) = (by(|r| r.4), by(|r| r.3)) {
                 verdict.push(format!(
-                    "{}, {}: the least residual vibration with {} ({:.1} µε RMS against {:.1} \
+                    "{}, {}: among the stable loops, the least residual vibration with {} ({:.1} µε RMS against {:.1} \
                      open loop, {:.1}× less; settles to 2% in {} s against {} s), the lowest \
                      peak with {} ({:.0} µε against {:.0}, {:+.1}%)",
                     set.name,
