@@ -25,7 +25,7 @@ import time
 import psutil
 
 import flexlink_piezo as fl
-from flexlink_piezo.sweep import run_points
+from flexlink_piezo.sweep import local_cluster, run_points
 
 
 def load() -> str:
@@ -35,7 +35,7 @@ def load() -> str:
 
 def main() -> None:
     """Runs the benchmark and prints its figures."""
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--fmu", default=None, help="the plant FMU (default as flexlink_piezo.run)")
@@ -63,8 +63,7 @@ def main() -> None:
     timings = {}
     for workers in (1, 2):
         t0 = time.perf_counter()
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
+        cluster = local_cluster(workers)  # as `sweep` starts one
         client = Client(cluster)
         started = time.perf_counter() - t0
         # A first sweep unpacks the FMU on each worker and imports everything: not timed.

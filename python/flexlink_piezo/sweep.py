@@ -40,6 +40,24 @@ def _remove_unpacked():
         plant.close()
 
 
+#: Dask settings of the clusters this package starts. The workers' statistical profiler
+#: samples the running task's Python stack every 10 ms; a run is one long Python loop over FMI
+#: calls, so the samples cost it 15–20 % of its time (measured: 2.01 against 2.39 runs/s on one
+#: worker, python/benchmarks/sweep_bench.py), for a profile nobody looks at here.
+WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
+
+
+def local_cluster(n_workers: int):
+    """A `LocalCluster` of `n_workers` single-threaded worker processes with `WORKER_CONFIG`
+    (the nannies hand the configuration in force to the processes they start)."""
+    import dask
+    from distributed import LocalCluster
+
+    with dask.config.set(WORKER_CONFIG):
+        return LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                            dashboard_address=None)
+
+
 def grid_points(grid) -> pd.DataFrame:
     """A DataFrame of points: a dict of lists as their Cartesian product (the first key varies
     slowest), or a DataFrame (or list of dicts) taken as it is."""
@@ -156,7 +174,7 @@ def sweep(
     FMU parameter names or `SCENARIO_KEYS`; the rest of each run comes from `scenario`.
     `out`: a Parquet file to write the results to. `progress`: a tqdm bar on stderr.
     """
-    from distributed import Client, LocalCluster, as_completed
+    from distributed import Client, as_completed
 
     wanted = list(METRICS if metrics is None else metrics)
     unknown = [m for m in wanted if m not in METRICS]
@@ -174,12 +192,7 @@ def sweep(
     cluster = None
     own_client = client is None or isinstance(client, str)
     if client is None:
-        cluster = LocalCluster(
-            n_workers=os.cpu_count() or 1,
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-        )
+        cluster = local_cluster(os.cpu_count() or 1)
         client = Client(cluster)
     elif isinstance(client, str):
         client = Client(client)
