@@ -29,7 +29,9 @@ else
     cycles=10000 cycle_model=2 trips=10000 seconds=3600
 fi
 
-cargo build --release --quiet --example memcheck
+# --workspace: the features `cargo test --workspace --release` resolved, so the example reuses
+# that build instead of recompiling the crates whose features a root-only build differs in.
+cargo build --release --quiet --workspace --example memcheck
 bin=target/release/examples/memcheck
 
 leakcheck() {
