@@ -4,7 +4,7 @@
 //! loop needs to cut the bang-bang move's peak by the paper's 22 % and 46 %.
 
 use super::laws::{self, Law, LoopModes};
-use super::{us, xy, Ctx, V_MAX};
+use super::{paper, us, xy, Ctx, V_MAX};
 use crate::demo::output::{fmt, fmt_opt, Table};
 use crate::demo::plot::{Panel, Series, GREY, PALETTE};
 use crate::demo::sim::ParamSet;
@@ -35,8 +35,17 @@ pub const MOVES: [Move; 2] = [
         duration: 0.3,
     },
 ];
-/// The peak cuts the authority is sought for [%] (the paper's range of measured cuts).
-const CUTS: [f64; 2] = [22.0, 46.0];
+/// The peak cuts the authority is sought for [%]: the smallest and largest the paper measured
+/// with its controlled runs (module [`paper`], 22.2 % and 46.3 %), rounded to whole percent.
+fn cuts() -> [f64; 2] {
+    let reductions = paper::MEAS_CONTROLLED.map(|(_, _, peak)| paper::measured_reduction(peak));
+    let (lo, hi) = reductions
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &r| {
+            (lo.min(r), hi.max(r))
+        });
+    [lo.round(), hi.round()]
+}
 /// Authority factors of the sweep (× d₁·E_max = 1e-3 N·m/V × 150 V).
 const AUTHORITY: [f64; 10] = [1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0];
 /// How long each sweep run lasts [s]: the peak comes during the move or just after.
@@ -294,8 +303,8 @@ fn authority(
          linearly in ln s between the sweep's points, over the points where the sampled loop is \
          stable; each run lasts {SWEEP_TIME} s. ρ: spectral radius of the sampled loop, no \
          delay.\n\n",
-        CUTS[0],
-        CUTS[1],
+        cuts()[0],
+        cuts()[1],
         AUTHORITY
             .iter()
             .map(|s| format!("{s}"))
@@ -382,7 +391,7 @@ fn authority(
                     (0.0, f64::NEG_INFINITY),
                     |b, p| if p.1 > b.1 { p } else { b },
                 );
-            for cut in CUTS {
+            for cut in cuts() {
                 findings.push(match crossing(&points, cut) {
                     Some(s) => format!(
                         "{}, {}: a {cut}% cut needs d₁·E_max ≈ {:.3} N·m ({:.2}× today's)",
@@ -391,15 +400,24 @@ fn authority(
                         s * base,
                         s
                     ),
-                    None => format!(
-                        "{}, {}: no authority up to {:.2} N·m cuts the peak by {cut}% (the \
-                         sweep's best is {:.1}% at {:.2} N·m)",
-                        set.name,
-                        rule.name(),
-                        AUTHORITY[AUTHORITY.len() - 1] * base,
-                        best.1,
-                        best.0 * base
-                    ),
+                    None => {
+                        let best = if best.1 > 0.0 {
+                            format!(
+                                "the sweep's best is {:.1}% at {:.2} N·m",
+                                best.1,
+                                best.0 * base
+                            )
+                        } else {
+                            format!("every authority raises it, least by {:.1}%", -best.1)
+                        };
+                        format!(
+                            "{}, {}: no authority up to {:.2} N·m cuts the peak by {cut}% \
+                             ({best})",
+                            set.name,
+                            rule.name(),
+                            AUTHORITY[AUTHORITY.len() - 1] * base,
+                        )
+                    }
                 });
             }
         }
@@ -410,8 +428,10 @@ fn authority(
     let _ = write!(
         cx.report,
         "![authority](controllers_authority.png)\n\n**Authority needed.** {}. So the \
-         paper's 22–46 % cuts are not to be had at today's authority ({base} N·m).\n\n",
-        findings.join("; ")
+         paper's {}–{} % cuts are not to be had at today's authority ({base} N·m).\n\n",
+        findings.join("; "),
+        cuts()[0],
+        cuts()[1]
     );
     Ok(())
 }
