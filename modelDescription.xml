@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleLinkPiezo"
-  guid="{b973c226-49a0-92ec-d3a9-085c40113c75}"
+  guid="{3db50699-4662-19da-5e1e-3bee3500d804}"
   description="Finite-element model of a horizontal flexible link on a servo motor, with a piezoelectric actuator near the root and a strain gauge (IMECS 2014 paper, Table I). Input the motor's angular acceleration and the actuator voltage; output the gauge strain."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -205,6 +205,14 @@
     <ScalarVariable name="voltage_max" valueReference="143" description="Upper limit of the driver's output voltage" causality="parameter" variability="tunable">
       <Real unit="V" start="150"/>
     </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="gauge_element" valueReference="202" description="Which element the gauge reads when gauge_position is on a node, where the FE curvature jumps: 1 = the outboard element, 2 = the inboard element (at the actuator's outer node, 0.061 m in Model II, a sensor collocated with the actuator), 3 = the mean of the two. Off the nodes all three read the same" causality="parameter" variability="fixed">
+      <Integer start="1" min="1" max="3"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="actuator_stiffness" valueReference="301" description="Model II: the actuator element's bending stiffness is the link's plus the patch's own EI (false: the link's alone; the patch's mass is added either way)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -220,11 +228,11 @@
       <Unknown index="5" dependencies="34"/>
       <Unknown index="6" dependencies="35"/>
       <Unknown index="7" dependencies="2 13 36 38 39"/>
-      <Unknown index="8" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35"/>
-      <Unknown index="9" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35"/>
-      <Unknown index="10" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35"/>
-      <Unknown index="11" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35"/>
-      <Unknown index="12" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35"/>
+      <Unknown index="8" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
+      <Unknown index="9" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
+      <Unknown index="10" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
+      <Unknown index="11" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
+      <Unknown index="12" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

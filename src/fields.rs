@@ -3,7 +3,7 @@
 //! the description's (the generated [`VARIABLES`](crate::VARIABLES)); this table adds only
 //! where a value lives, so nothing of the description is typed twice.
 
-use crate::model::{Inputs, Outputs, Parameters, Preset};
+use crate::model::{GaugeElement, Inputs, Outputs, Parameters, Preset};
 use crate::vr;
 
 /// Where a variable's value lives.
@@ -129,6 +129,29 @@ pub const FIELDS: &[(u32, Field)] = &[
     (
         vr::GEOMETRIC_STIFFENING,
         Boolean(|p| &mut p.geometric_stiffening),
+    ),
+    (
+        vr::GAUGE_ELEMENT,
+        Integer {
+            get: |p| match p.gauge_element {
+                GaugeElement::Outboard => 1,
+                GaugeElement::Inboard => 2,
+                GaugeElement::Mean => 3,
+            },
+            set: |p, x| {
+                p.gauge_element = match x {
+                    1 => GaugeElement::Outboard,
+                    2 => GaugeElement::Inboard,
+                    3 => GaugeElement::Mean,
+                    _ => return Err("must be 1 (outboard), 2 (inboard) or 3 (mean)"),
+                };
+                Ok(())
+            },
+        },
+    ),
+    (
+        vr::ACTUATOR_STIFFNESS,
+        Boolean(|p| &mut p.actuator_stiffness),
     ),
 ];
 

@@ -162,6 +162,14 @@ fn fixed_parameters_are_refused_after_initialisation_tunable_ones_retune() {
         f.set_boolean(vr::GEOMETRIC_STIFFENING, true),
         &["geometric_stiffening"],
     );
+    f.expect_error(
+        f.set_integer(vr::GAUGE_ELEMENT, 2),
+        &["gauge_element", "fixed"],
+    );
+    f.expect_error(
+        f.set_boolean(vr::ACTUATOR_STIFFNESS, false),
+        &["actuator_stiffness", "fixed"],
+    );
     f.expect_error(f.set_real(vr::STRAIN, 0.0), &["strain", "cannot be set"]);
     f.expect_error(
         f.set_real(vr::NATURAL_FREQUENCY_1, 1.0),
@@ -189,6 +197,12 @@ fn integer_parameters_outside_their_declared_range_are_refused() {
         f.set_integer(vr::MESH_REFINEMENT, 0),
         &["mesh_refinement", "0"],
     );
+    for bad in [0, 4] {
+        f.expect_error(
+            f.set_integer(vr::GAUGE_ELEMENT, bad),
+            &["gauge_element", &bad.to_string(), "range"],
+        );
+    }
 }
 
 #[test]

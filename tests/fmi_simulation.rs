@@ -180,3 +180,50 @@ fn reset_returns_to_defaults() {
     assert_eq!(model, 2);
     assert_eq!(f.step(0.0, 1e-3), OK, "time restarts at 0");
 }
+
+/// `gauge_element` and `actuator_stiffness` reach the model as the description says: for each
+/// setting, a gauge on the actuator's outer node under a voltage and a hub acceleration reads
+/// bit for bit what the library gives for the same parameters, and the settings differ.
+#[test]
+fn gauge_element_and_actuator_stiffness_reach_the_model() {
+    use flexible_link_piezo::model::{FlexibleLink, GaugeElement, Parameters};
+    let mut seen = Vec::new();
+    for (code, which) in [
+        (1, GaugeElement::Outboard),
+        (2, GaugeElement::Inboard),
+        (3, GaugeElement::Mean),
+    ] {
+        for stiff in [true, false] {
+            let f = Fmu::new();
+            assert_eq!(f.set_real(vr::GAUGE_POSITION, 0.061), OK);
+            assert_eq!(f.set_integer(vr::GAUGE_ELEMENT, code), OK);
+            assert_eq!(f.set_boolean(vr::ACTUATOR_STIFFNESS, stiff), OK);
+            f.init();
+            let mut link = FlexibleLink::new(&Parameters {
+                gauge_position: 0.061,
+                gauge_element: which,
+                actuator_stiffness: stiff,
+                ..Parameters::model_ii()
+            })
+            .unwrap();
+            let mut fmu_strains = Vec::new();
+            let library = testkit::physics::run(&mut link, 1e-3, 40, |_| 2.0, |_| 30.0);
+            assert_eq!(f.set_real(vr::MOTOR_ACCELERATION, 2.0), OK);
+            assert_eq!(f.set_real(vr::ACTUATOR_VOLTAGE, 30.0), OK);
+            for k in 0..40 {
+                assert_eq!(f.step(k as f64 * 1e-3, 1e-3), OK);
+                fmu_strains.push(f.get_real(vr::STRAIN));
+            }
+            assert_eq!(
+                fmu_strains, library,
+                "gauge_element {code}, stiffness {stiff}"
+            );
+            seen.push(fmu_strains[39]);
+        }
+    }
+    for (i, a) in seen.iter().enumerate() {
+        for b in &seen[i + 1..] {
+            assert_ne!(a, b, "two settings read the same strain: {seen:?}");
+        }
+    }
+}

@@ -31,7 +31,7 @@ fn get(f: &Fmu, ty: Type, r: u32) -> (i32, Start) {
 #[test]
 fn the_table_is_the_description() {
     // Facts of the XML as the brief states them, checked against the generated table.
-    assert_eq!(VARIABLES.len(), 39);
+    assert_eq!(VARIABLES.len(), 41);
     let find = |name: &str| VARIABLES.iter().find(|v| v.name == name).unwrap();
     assert_eq!(find("strain").causality, Causality::Output);
     assert_eq!(find("motor_acceleration").causality, Causality::Input);
@@ -42,6 +42,8 @@ fn the_table_is_the_description() {
         Causality::CalculatedParameter
     );
     assert_eq!(find("model").start, Start::Integer(2));
+    assert_eq!(find("gauge_element").start, Start::Integer(1));
+    assert_eq!(find("actuator_stiffness").start, Start::Boolean(true));
     assert_eq!(find("clamp_youngs_modulus").start, Start::Real(7.0e13));
     assert_eq!(
         find("link_thickness").start,

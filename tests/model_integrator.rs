@@ -178,7 +178,12 @@ fn newmark_difference(h: f64) -> f64 {
     let mut link = FlexibleLink::new(&p).unwrap();
     let patch = PiezoPatch::new(&link.beam().mesh, (1, 2), &p);
     let mut newmark = NewmarkIntegrator::new(link.beam(), false, Some(&patch.load_shape), 0.0);
-    let gauge = StrainGauge::new(&link.beam().mesh, p.gauge_position, p.link_thickness);
+    let gauge = StrainGauge::new(
+        &link.beam().mesh,
+        p.gauge_position,
+        p.link_thickness,
+        p.gauge_element,
+    );
     let steps = (0.4 / h).round() as usize;
     // the actuator joins in after the move, so both load paths are compared
     let voltage = |t: f64| if t > 0.3 { 50.0 } else { 0.0 };

@@ -28,6 +28,6 @@ pub use link::{FlexibleLink, Inputs, Outputs, SoftenedMode, StepError, SOFTENING
 pub use mesh::{Mesh, Segment};
 pub use modes::Modes;
 pub use newmark::NewmarkIntegrator;
-pub use params::{ParameterError, Parameters, Preset, Section};
+pub use params::{GaugeElement, ParameterError, Parameters, Preset, Section};
 pub use sensor::StrainGauge;
 pub use state::LinkState;

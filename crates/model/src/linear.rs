@@ -133,7 +133,12 @@ impl LinearModel {
             b.view_mut((n, 1), (n, 1))
                 .copy_from(&(phi.transpose() * &p.load_shape * d1));
         }
-        let gauge = StrainGauge::new(mesh, params.gauge_position, params.link_thickness);
+        let gauge = StrainGauge::new(
+            mesh,
+            params.gauge_position,
+            params.link_thickness,
+            params.gauge_element,
+        );
         let mut c = DMatrix::zeros(3, 2 * n);
         let strain = link.integrator().project_row(&gauge.strain_row());
         let tip = link

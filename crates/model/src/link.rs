@@ -157,7 +157,12 @@ impl FlexibleLink {
         let patch = mesh
             .actuator_span()
             .map(|span| PiezoPatch::new(&mesh, span, params));
-        let gauge = StrainGauge::new(&mesh, params.gauge_position, params.link_thickness);
+        let gauge = StrainGauge::new(
+            &mesh,
+            params.gauge_position,
+            params.link_thickness,
+            params.gauge_element,
+        );
         let integrator = ModalIntegrator::new(
             &beam,
             modes,
@@ -450,6 +455,12 @@ fn first_difference(a: &Parameters, b: &Parameters) -> Option<&'static str> {
     }
     if a.geometric_stiffening != b.geometric_stiffening {
         return Some("geometric_stiffening");
+    }
+    if a.gauge_element != b.gauge_element {
+        return Some("gauge_element");
+    }
+    if a.actuator_stiffness != b.actuator_stiffness {
+        return Some("actuator_stiffness");
     }
     None
 }

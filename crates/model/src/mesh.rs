@@ -159,7 +159,12 @@ impl Mesh {
                 }
                 let patch = Segment {
                     length: p.actuator.length,
-                    bending_stiffness: p.link.bending_stiffness() + p.actuator.bending_stiffness(),
+                    bending_stiffness: p.link.bending_stiffness()
+                        + if p.actuator_stiffness {
+                            p.actuator.bending_stiffness()
+                        } else {
+                            0.0
+                        },
                     mass_per_length: p.link.mass_per_length() + p.actuator.mass_per_length(),
                     elements: 1,
                 };

@@ -82,6 +82,21 @@ pub enum Preset {
     ModelII,
 }
 
+/// Which element's curvature a gauge placed exactly on a node reads. The FE curvature is
+/// piecewise linear, so it jumps at a node; off the nodes the three readings agree
+/// (docs/MODEL.md, section Strain gauge).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum GaugeElement {
+    /// The element outboard of the node (the default).
+    #[default]
+    Outboard,
+    /// The element inboard of the node: at the actuator's outer node, a sensor collocated
+    /// with the actuator.
+    Inboard,
+    /// The mean of the two.
+    Mean,
+}
+
 /// Everything that defines one run of the model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Parameters {
@@ -105,6 +120,11 @@ pub struct Parameters {
     pub link_thickness: f64,
     /// Gauge position x_s from the motor axis [m].
     pub gauge_position: f64,
+    /// Which element a gauge on a node reads.
+    pub gauge_element: GaugeElement,
+    /// Whether Model II's actuator element adds the patch's own EI to the link's (it always
+    /// adds the patch's mass); false leaves only the link's stiffness, as a simple model might.
+    pub actuator_stiffness: bool,
     /// Driver limits [V]: the applied voltage is clamped to [voltage_min, voltage_max].
     pub voltage_min: f64,
     /// Upper driver limit [V].
@@ -170,6 +190,8 @@ impl Default for Parameters {
             piezo_constant: 1.0e-3,
             link_thickness: rectangular_thickness(&TABLE_I_LINK),
             gauge_position: PRESET_GAUGE_POSITION,
+            gauge_element: GaugeElement::Outboard,
+            actuator_stiffness: true,
             voltage_min: -150.0,
             voltage_max: 150.0,
             initial_angle: 0.0,

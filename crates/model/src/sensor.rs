@@ -4,11 +4,31 @@ use nalgebra::DVector;
 
 use super::element;
 use super::mesh::Mesh;
+use super::params::GaugeElement;
 
 /// Row r with v″(x) = r·δ: the FE curvature at x (outboard element at a node).
 pub fn curvature_row(mesh: &Mesh, x: f64) -> DVector<f64> {
     let (e, xi) = mesh.locate(x);
+    element_curvature_row(mesh, e, xi)
+}
+
+/// Row r with v″ = r·δ in element `e` at ξ ∈ [0, 1].
+fn element_curvature_row(mesh: &Mesh, e: usize, xi: f64) -> DVector<f64> {
     scatter(mesh, e, &element::curvature(xi, mesh.elements()[e].length))
+}
+
+/// The curvature row a gauge at x reads when it reads `which` element at a node. Only a node
+/// with elements on both sides has a choice; elsewhere this is [`curvature_row`].
+pub fn gauge_curvature_row(mesh: &Mesh, x: f64, which: GaugeElement) -> DVector<f64> {
+    let outboard = curvature_row(mesh, x);
+    let node = mesh
+        .node_at(x)
+        .filter(|&i| i >= 1 && i < mesh.elements().len());
+    match (node, which) {
+        (None, _) | (_, GaugeElement::Outboard) => outboard,
+        (Some(i), GaugeElement::Inboard) => element_curvature_row(mesh, i - 1, 1.0),
+        (Some(i), GaugeElement::Mean) => (outboard + element_curvature_row(mesh, i - 1, 1.0)) * 0.5,
+    }
 }
 
 /// Row r with v(x) = r·δ.
@@ -38,12 +58,13 @@ pub struct StrainGauge {
 }
 
 impl StrainGauge {
-    /// The gauge at `position` on `mesh` on a link of `thickness`.
-    pub fn new(mesh: &Mesh, position: f64, thickness: f64) -> Self {
+    /// The gauge at `position` on `mesh` on a link of `thickness`, reading `which` element if
+    /// `position` is on a node.
+    pub fn new(mesh: &Mesh, position: f64, thickness: f64, which: GaugeElement) -> Self {
         StrainGauge {
             position,
             thickness,
-            curvature: curvature_row(mesh, position),
+            curvature: gauge_curvature_row(mesh, position, which),
         }
     }
 

@@ -1,5 +1,5 @@
 //! The closed loop of the three packed FMUs, motion → plant → controller → plant, stepped at
-//! 1 kHz through the importer, and the controller FMU's discrete transfer function identified
+//! the case's communication step (1 ms unless a study asks otherwise) through the importer, and the controller FMU's discrete transfer function identified
 //! from its impulse response (so that the linear analysis uses the filter the FMU runs).
 //!
 //! Order at each communication point t_k, as the descriptions' dependencies ask: the motion
@@ -46,21 +46,62 @@ pub struct Case<'c> {
     pub controller: Option<Vec<(&'static str, Value)>>,
     /// d1 [N·m/V].
     pub piezo_constant: f64,
-    /// The driver's limit E_max [V]: E ∈ [−E_max, E_max].
+    /// The driver's limit E_max [V]: E ∈ [−E_max, E_max], or [0, E_max] if `one_sided`.
     pub voltage_limit: f64,
+    /// Whether the driver gives only E ≥ 0.
+    pub one_sided: bool,
     /// How long the run lasts [s].
     pub duration: f64,
+    /// The communication step, which is also the controller's sample period [s].
+    pub step: f64,
+    /// Plant start values beyond the set's and the actuator's (for example the gauge's).
+    pub plant: Vec<(&'static str, Value)>,
 }
 
-/// What a loop run recorded at t_k = k·H.
+impl<'c> Case<'c> {
+    /// A run of `duration` seconds at 1 ms with a both-sides driver and the plant's defaults.
+    pub fn at_1khz(
+        set: &'c ParamSet,
+        motion: Move,
+        controller: Option<Vec<(&'static str, Value)>>,
+        piezo_constant: f64,
+        voltage_limit: f64,
+        duration: f64,
+    ) -> Self {
+        Case {
+            set,
+            motion,
+            controller,
+            piezo_constant,
+            voltage_limit,
+            one_sided: false,
+            duration,
+            step: H,
+            plant: Vec::new(),
+        }
+    }
+
+    /// The driver's lower limit [V].
+    fn voltage_min(&self) -> f64 {
+        if self.one_sided {
+            0.0
+        } else {
+            -self.voltage_limit
+        }
+    }
+}
+
+/// What a loop run recorded at t_k = k·h.
 #[derive(Clone, Debug, Default)]
 pub struct LoopTrace {
+    /// The communication step h [s].
+    pub step: f64,
     pub t: Vec<f64>,
     /// Gauge strain ε(t_k) [1].
     pub strain: Vec<f64>,
-    /// The voltage held over [t_k, t_k + H) [V].
+    /// The voltage held over [t_k, t_k + h) [V].
     pub voltage: Vec<f64>,
-    /// The motor acceleration held over [t_k, t_k + H) [rad/s²].
+    /// The motor acceleration held over [t_k, t_k + h) [rad/s²].
     pub acceleration: Vec<f64>,
     /// Set when an FMU refused a step: the message.
     pub failure: Option<String>,
@@ -70,6 +111,15 @@ impl LoopTrace {
     /// Peak |ε|.
     pub fn peak(&self) -> f64 {
         self.strain.iter().fold(0.0, |m: f64, s| m.max(s.abs()))
+    }
+
+    /// The largest ε and the most negative one, (max ε, min ε).
+    pub fn extremes(&self) -> (f64, f64) {
+        self.strain
+            .iter()
+            .fold((f64::NEG_INFINITY, f64::INFINITY), |(hi, lo), &s| {
+                (hi.max(s), lo.min(s))
+            })
     }
 
     /// The last time |ε| exceeds 2 % of the run's own peak [s]; None if that is the last
@@ -85,8 +135,8 @@ impl LoopTrace {
 
     /// RMS of ε over the samples t_k ∈ [from, from + 2 s) (as many as the run has).
     pub fn residual_rms(&self, from: f64) -> f64 {
-        let k0 = ((from / H).round() as usize).min(self.strain.len());
-        let k1 = (((from + 2.0) / H).round() as usize).min(self.strain.len());
+        let k0 = ((from / self.step).round() as usize).min(self.strain.len());
+        let k1 = (((from + 2.0) / self.step).round() as usize).min(self.strain.len());
         let w = &self.strain[k0..k1];
         (w.iter().map(|s| s * s).sum::<f64>() / w.len().max(1) as f64).sqrt()
     }
@@ -102,7 +152,7 @@ impl LoopTrace {
             .iter()
             .filter(|v| v.abs() >= limit * (1.0 - 1e-12))
             .count() as f64
-            * H
+            * self.step
     }
 }
 
@@ -132,32 +182,33 @@ impl<'a> System<'a> {
     }
 
     fn start_plant(&self, case: &Case, stop: f64) -> Result<Instance<'a>, String> {
-        let lim = case.voltage_limit;
-        self.plant.start(
-            &format!("loop_plant_{}", case.set.key),
-            &[
-                ("model", Value::Integer(2)),
-                ("link_area_moment", Value::Real(case.set.link_area_moment)),
-                ("piezo_constant", Value::Real(case.piezo_constant)),
-                ("voltage_min", Value::Real(-lim)),
-                ("voltage_max", Value::Real(lim)),
-            ],
-            stop,
-        )
+        let mut values = vec![
+            ("model", Value::Integer(2)),
+            ("link_area_moment", Value::Real(case.set.link_area_moment)),
+            ("piezo_constant", Value::Real(case.piezo_constant)),
+            ("voltage_min", Value::Real(case.voltage_min())),
+            ("voltage_max", Value::Real(case.voltage_limit)),
+        ];
+        values.extend(case.plant.iter().cloned());
+        self.plant
+            .start(&format!("loop_plant_{}", case.set.key), &values, stop)
     }
 
+    /// A controller instance with `values`, the actuator d1, the driver's range
+    /// [v_min, v_max] and sample period `h`.
     fn start_controller(
         &self,
         values: &[(&'static str, Value)],
         d1: f64,
-        lim: f64,
+        (v_min, v_max): (f64, f64),
+        h: f64,
         stop: f64,
     ) -> Result<Instance<'_>, String> {
         let mut all = vec![
             ("piezo_constant", Value::Real(d1)),
-            ("voltage_min", Value::Real(-lim)),
-            ("voltage_max", Value::Real(lim)),
-            ("sample_period", Value::Real(H)),
+            ("voltage_min", Value::Real(v_min)),
+            ("voltage_max", Value::Real(v_max)),
+            ("sample_period", Value::Real(h)),
         ];
         all.extend(values.iter().cloned());
         self.controller.start("loop_controller", &all, stop)
@@ -165,8 +216,9 @@ impl<'a> System<'a> {
 
     /// Runs `case` from 0 for `case.duration` seconds.
     pub fn run(&self, case: &Case) -> Result<LoopTrace, String> {
-        let steps = (case.duration / H - 1e-9).ceil() as usize;
-        let stop = steps as f64 * H + 0.5 * H;
+        let h = case.step;
+        let steps = (case.duration / h - 1e-9).ceil() as usize;
+        let stop = steps as f64 * h + 0.5 * h;
         let mut plant = self.start_plant(case, stop)?;
         let mut motion = self.motion.start(
             "loop_motion",
@@ -175,14 +227,18 @@ impl<'a> System<'a> {
                 ("angle", Value::Real(case.motion.angle)),
                 ("duration", Value::Real(case.motion.duration)),
                 ("start_time", Value::Real(0.0)),
-                ("communication_step", Value::Real(H)),
+                ("communication_step", Value::Real(h)),
             ],
             stop,
         )?;
         let mut ctrl = match &case.controller {
-            Some(v) => {
-                Some(self.start_controller(v, case.piezo_constant, case.voltage_limit, stop)?)
-            }
+            Some(v) => Some(self.start_controller(
+                v,
+                case.piezo_constant,
+                (case.voltage_min(), case.voltage_limit),
+                h,
+                stop,
+            )?),
             None => None,
         };
         let [acc, volt, strain] =
@@ -191,9 +247,12 @@ impl<'a> System<'a> {
         let m_acc = self.motion.vr("motor_acceleration")?;
         let [c_in, c_out] = ["strain", "actuator_voltage"].map(|n| self.controller.vr(n));
         let (c_in, c_out) = (c_in?, c_out?);
-        let mut tr = LoopTrace::default();
+        let mut tr = LoopTrace {
+            step: h,
+            ..LoopTrace::default()
+        };
         for k in 0..steps {
-            let t = k as f64 * H; // never accumulated
+            let t = k as f64 * h; // never accumulated
             let a = motion.get_real(m_acc)?;
             let eps = plant.get_real(strain)?;
             let e = match &mut ctrl {
@@ -210,9 +269,9 @@ impl<'a> System<'a> {
             tr.voltage.push(e);
             tr.acceleration.push(a);
             let stepped = motion
-                .do_step(t, H)
-                .and_then(|_| plant.do_step(t, H))
-                .and_then(|_| ctrl.as_mut().map_or(Ok(()), |c| c.do_step(t, H)));
+                .do_step(t, h)
+                .and_then(|_| plant.do_step(t, h))
+                .and_then(|_| ctrl.as_mut().map_or(Ok(()), |c| c.do_step(t, h)));
             if let Err(e) = stepped {
                 tr.failure = Some(e);
                 return Ok(tr);
@@ -221,8 +280,9 @@ impl<'a> System<'a> {
         Ok(tr)
     }
 
-    /// The controller FMU with `values` as a discrete state-space system from strain to volts,
-    /// identified from its impulse response: a fresh instance takes ε = δ at t = 0 and 0 after,
+    /// The controller FMU with `values`, sampled every `period`, as a discrete state-space system from
+    /// strain to volts, identified from its impulse response: a fresh instance takes ε = δ at
+    /// t = 0 and 0 after,
     /// and its outputs h₀ … h₄ (volts per unit strain) fix
     /// H(z) = (c₀ + c₁z⁻¹ + c₂z⁻²)/(1 + a₁z⁻¹ + a₂z⁻²): h₃ + a₁h₂ + a₂h₁ = 0 and
     /// h₄ + a₁h₃ + a₂h₂ = 0 give a₁, a₂, then c₀ = h₀, c₁ = h₁ + a₁h₀, c₂ = h₂ + a₁h₁ + a₂h₀.
@@ -233,8 +293,9 @@ impl<'a> System<'a> {
         values: &[(&'static str, Value)],
         d1: f64,
         lim: f64,
+        period: f64,
     ) -> Result<LinearController, String> {
-        let mut c = self.start_controller(values, d1, lim, 1.0)?;
+        let mut c = self.start_controller(values, d1, (-lim, lim), period, 1.0)?;
         let [c_in, c_out] = ["strain", "actuator_voltage"].map(|n| self.controller.vr(n));
         let (c_in, c_out) = (c_in?, c_out?);
         let delta = 1e-6;
@@ -248,7 +309,7 @@ impl<'a> System<'a> {
                 ));
             }
             *hk = v;
-            c.do_step(k as f64 * H, H)?;
+            c.do_step(k as f64 * period, period)?;
         }
         for hk in &mut h {
             *hk /= delta;
@@ -324,14 +385,15 @@ mod tests {
                 ],
                 d1,
                 lim,
+                H,
             )
             .unwrap();
         assert_eq!(p.a.nrows(), 0);
         assert!((p.d[(0, 0)] / (600.0 / d1) - 1.0).abs() < 1e-12, "{}", p.d);
-        let k = sys.identify_controller(&ppf(9.6), d1, lim).unwrap();
+        let k = sys.identify_controller(&ppf(9.6), d1, lim, H).unwrap();
         assert!((dc(&k) / (-2000.0 / d1) - 1.0).abs() < 1e-8, "{}", dc(&k));
         let rate = sys
-            .identify_controller(&[("law", Value::Integer(2))], d1, lim)
+            .identify_controller(&[("law", Value::Integer(2))], d1, lim, H)
             .unwrap();
         assert!(
             dc(&rate).abs() < 1e-6 * rate.d[(0, 0)].abs(),
@@ -340,7 +402,9 @@ mod tests {
         );
 
         // A chirp-like input through the FMU and through the identified system.
-        let mut inst = sys.start_controller(&ppf(9.6), d1, lim, 1.0).unwrap();
+        let mut inst = sys
+            .start_controller(&ppf(9.6), d1, (-lim, lim), H, 1.0)
+            .unwrap();
         let (c_in, c_out) = (
             sys.controller.vr("strain").unwrap(),
             sys.controller.vr("actuator_voltage").unwrap(),
@@ -375,20 +439,20 @@ mod tests {
         };
         let f1 = sys.plant_f1(&set).unwrap();
         let values = ppf(f1);
-        let case = Case {
-            set: &set,
-            motion: Move {
+        let case = Case::at_1khz(
+            &set,
+            Move {
                 key: "small",
                 name: "small",
                 profile: 2,
                 angle: std::f64::consts::PI / 200.0,
                 duration: 0.3,
             },
-            controller: Some(values.clone()),
-            piezo_constant: 1e-3,
-            voltage_limit: 150.0,
-            duration: 1.5,
-        };
+            Some(values.clone()),
+            1e-3,
+            150.0,
+            1.5,
+        );
         let tr = sys.run(&case).unwrap();
         assert!(
             tr.failure.is_none() && tr.peak_voltage() < 150.0,
@@ -399,7 +463,7 @@ mod tests {
             .unwrap()
             .discretize(H)
             .unwrap();
-        let k = sys.identify_controller(&values, 1e-3, 150.0).unwrap();
+        let k = sys.identify_controller(&values, 1e-3, 150.0, H).unwrap();
         let mut x = DVector::zeros(dm.phi.nrows());
         let mut xc = DVector::zeros(2);
         let mut worst: f64 = 0.0;

@@ -66,14 +66,14 @@ struct Row {
 }
 
 fn measure(system: &System, set: &ParamSet, mv: Move, law: &Law) -> Result<Row, String> {
-    let tr = system.run(&Case {
+    let tr = system.run(&Case::at_1khz(
         set,
-        motion: mv,
-        controller: law.values.clone(),
-        piezo_constant: D1,
-        voltage_limit: V_MAX,
-        duration: RUN_TIME,
-    })?;
+        mv,
+        law.values.clone(),
+        D1,
+        V_MAX,
+        RUN_TIME,
+    ))?;
     if let Some(f) = &tr.failure {
         return Err(format!("{} on {}: {f}", law.name, set.name));
     }
@@ -331,14 +331,14 @@ fn authority(
     for set in sets.iter().rev() {
         let f1 = system.plant_f1(set)?;
         let run = |s: f64, gain: f64| -> Result<LoopTrace, String> {
-            system.run(&Case {
+            system.run(&Case::at_1khz(
                 set,
-                motion: mv,
-                controller: (s > 0.0).then(|| laws::ppf(f1, gain).values).flatten(),
-                piezo_constant: D1 * s.max(1.0),
-                voltage_limit: V_MAX,
-                duration: SWEEP_TIME,
-            })
+                mv,
+                (s > 0.0).then(|| laws::ppf(f1, gain).values).flatten(),
+                D1 * s.max(1.0),
+                V_MAX,
+                SWEEP_TIME,
+            ))
         };
         let open = run(0.0, 0.0)?.peak();
         for rule in [GainRule::Scaled, GainRule::Fixed] {

@@ -110,7 +110,7 @@ pub fn plant_parameters(set: &ParamSet, d1: f64) -> Parameters {
 }
 
 /// ζ1 and the spectral radii of the loop of `set`'s exact discrete plant (from its strain to
-/// its voltage input) with `law`'s controller as the controller FMU runs it.
+/// its voltage input) with `law`'s controller as the controller FMU runs it, at 1 kHz.
 pub fn loop_modes(
     system: &System,
     set: &ParamSet,
@@ -119,14 +119,25 @@ pub fn loop_modes(
     limit: f64,
     f1: f64,
 ) -> Result<LoopModes, String> {
-    let p = plant_parameters(set, d1);
-    let dm = LinearModel::from_parameters(&p, 0.0)
-        .and_then(|m| m.discretize(H))
+    loop_modes_of(system, &plant_parameters(set, d1), H, law, limit, f1)
+}
+
+/// [`loop_modes`] for any plant parameters `p` (its d1 is the loop's) sampled every `h`.
+pub fn loop_modes_of(
+    system: &System,
+    p: &Parameters,
+    h: f64,
+    law: &Law,
+    limit: f64,
+    f1: f64,
+) -> Result<LoopModes, String> {
+    let dm = LinearModel::from_parameters(p, 0.0)
+        .and_then(|m| m.discretize(h))
         .map_err(|e| e.to_string())?;
     let gamma = dm.gamma.columns(1, 1).into_owned();
     let c = dm.c.rows(0, 1).into_owned();
     let k = match &law.values {
-        Some(v) => system.identify_controller(v, d1, limit)?,
+        Some(v) => system.identify_controller(v, p.piezo_constant, limit, h)?,
         None => Controller::gain(0.0),
     };
     let modes =
@@ -138,7 +149,7 @@ pub fn loop_modes(
     let zeta1 = m0
         .iter()
         .filter(|m| {
-            let f = m.z.ln().norm() / (2.0 * PI * H);
+            let f = m.z.ln().norm() / (2.0 * PI * h);
             m.z.im > 0.0 && f > f1 / 3.0 && f < 2.0 * f1
         })
         .fold(f64::INFINITY, |z, m| z.min(m.damping_ratio));

@@ -1,5 +1,6 @@
-//! The paper's six studies and a seventh comparing controllers, each through the packed FMU (mode shapes excepted: the FMU does
-//! not expose them, so study 1 takes them from the `flexible-link-piezo` library). One file per
+//! The paper's six studies, a seventh comparing controllers and an eighth testing readings of
+//! the paper's P-control result, each through the packed FMUs (mode shapes excepted: the FMU
+//! does not expose them, so study 1 takes them from the `flexible-link-piezo` library). One file per
 //! study; this module holds what several share (the parameter sets' order, the drivers, the
 //! report context) and runs them in order.
 //!
@@ -16,6 +17,7 @@ mod laws;
 mod modes;
 mod moves;
 pub mod paper;
+mod paper_numbers;
 
 use super::output::{transpose, write_csv, Table};
 use super::plot::{self, Panel};
@@ -108,7 +110,7 @@ fn xy(t: &[f64], y: &[f64], scale: f64, t_max: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Runs studies 1–7 and writes `out/report.md`; returns the terminal summary.
+/// Runs studies 1–8 and writes `out/report.md`; returns the terminal summary.
 pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Result<String, String> {
     let mut cx = Ctx {
         fmu,
@@ -149,13 +151,17 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
     progress("study 7: controllers through the three FMUs", started);
     let beside = fmu_path.parent().unwrap_or(Path::new("."));
     match System::open(fmu, beside) {
-        Ok(system) => controllers::study(&mut cx, &system, &sets, started)?,
+        Ok(system) => {
+            controllers::study(&mut cx, &system, &sets, started)?;
+            progress("study 8: the paper's P-control cut", started);
+            paper_numbers::study(&mut cx, &system, &sets, &fast)?;
+        }
         Err(e) => {
             let _ = write!(
                 cx.report,
-                "## 7. Which controller, and how much better\n\nNot run: the controller and \
-                 motion FMUs are not beside the plant's ({e}); `cargo fmu build` packs all \
-                 three.\n\n"
+                "## 7. Which controller, and how much better\n\nNot run (nor study 8): the \
+                 controller and motion FMUs are not beside the plant's ({e}); `cargo fmu build` \
+                 packs all three.\n\n"
             );
         }
     }

@@ -15,6 +15,12 @@ pub const SIM_UNCONTROLLED: f64 = -452.5;
 pub const SIM_CONTROLLED_KP: f64 = 600.0;
 /// Gauge strain [µε], simulated, Kp = 600 N·m with the one-sided driver.
 pub const SIM_ONE_SIDED_600: f64 = -111.5;
+/// Strain "at Node 3" [µε], simulated, as the text gives it: uncontrolled …
+pub const TEXT_UNCONTROLLED: f64 = -92.40;
+/// … with Kp = 600 N·m and the one-sided driver …
+pub const TEXT_ONE_SIDED_600: f64 = 23.70;
+/// … and with the both-sides driver.
+pub const TEXT_BOTH_SIDES_600: f64 = 33.50;
 /// Gauge strain [µε], measured, uncontrolled.
 pub const MEAS_UNCONTROLLED: f64 = -448.5;
 /// Measured controlled peaks [µε]: (Kp [N·m], one-sided driver?, peak).
