@@ -102,6 +102,23 @@ def file_digest(path: str | os.PathLike) -> str:
     return h.hexdigest()
 
 
+def set_value(fmu, variable, value) -> None:
+    """Sets `value` on an fmpy FMU2Slave instance through the setter of `variable`'s type
+    (an fmpy ModelVariable); a Boolean or Integer that the value does not fit is refused
+    here, naming the variable, rather than silently truncated."""
+    ref = [variable.valueReference]
+    if variable.type == "Boolean":
+        if isinstance(value, float) and not value.is_integer():
+            raise ValueError(f"{variable.name} is Boolean, got {value!r}")
+        fmu.setBoolean(ref, [bool(value)])
+    elif variable.type == "Integer":
+        if float(value) != int(value):
+            raise ValueError(f"{variable.name} is an Integer, got {value!r}")
+        fmu.setInteger(ref, [int(value)])
+    else:
+        fmu.setReal(ref, [float(value)])
+
+
 class PlantInstance:
     """One FMU2Slave of a `Plant`, reusable across runs."""
 
@@ -157,18 +174,7 @@ class PlantInstance:
         return SimulationError(f"{what}: {detail}")
 
     def _set(self, name: str, value) -> None:
-        v = self.plant.variables[name]
-        f, ref = self.fmu, [v.valueReference]
-        if v.type == "Boolean":
-            if isinstance(value, float) and not value.is_integer():
-                raise ValueError(f"{name} is Boolean, got {value!r}")
-            f.setBoolean(ref, [bool(value)])
-        elif v.type == "Integer":
-            if float(value) != int(value):
-                raise ValueError(f"{name} is an Integer, got {value!r}")
-            f.setInteger(ref, [int(value)])
-        else:
-            f.setReal(ref, [float(value)])
+        set_value(self.fmu, self.plant.variables[name], value)
 
     def get_real(self, name: str) -> float:
         """A Real variable's current value."""

@@ -25,7 +25,7 @@ import fmpy
 from fmpy.fmi2 import FMU2Slave
 from lxml import etree
 
-from .plant import Plant, check_parameter
+from .plant import Plant, check_parameter, set_value
 
 #: The system archive, relative to the repository root (what `cargo fmu build` writes).
 DEFAULT_SSP = Path("target") / "fmu" / "FlexibleLinkSystem.ssp"
@@ -110,13 +110,7 @@ class Unit:
         f.enterInitializationMode()
         values = {**(extra or {}), **self.parameters}
         for key, value in values.items():
-            v = self.variables[key]
-            if v.type == "Real":
-                f.setReal([v.valueReference], [float(value)])
-            elif v.type == "Integer":
-                f.setInteger([v.valueReference], [int(value)])
-            else:
-                f.setBoolean([v.valueReference], [bool(value)])
+            set_value(f, self.variables[key], value)
         f.exitInitializationMode()
 
     def close(self) -> None:

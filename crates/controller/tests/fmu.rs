@@ -2,88 +2,17 @@
 //! the current strain, whole-sample steps and the refusal of others, agreement with the
 //! library's controller, bad parameters refused by name, FMU states.
 
-use std::ffi::CString;
 use std::ptr::null_mut;
 
 use flexible_link_controller::description::{vr, GUID};
 use flexible_link_controller::*;
 use fmi2_export::fmi_sys::fmi2::*;
-use fmi2_recorder::callbacks;
+use fmi2_recorder::texts;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-/// The texts of the messages instance `name` logged so far.
-fn messages(name: &str) -> Vec<String> {
-    fmi2_recorder::messages(name)
-        .into_iter()
-        .map(|m| m.text)
-        .collect()
-}
-
-struct Fmu {
-    c: fmi2Component,
-}
-
-impl Fmu {
-    fn new(name: &str) -> Fmu {
-        fmi2_recorder::watch(name);
-        let cb = callbacks();
-        let c_name = CString::new(name).unwrap();
-        let guid = CString::new(GUID).unwrap();
-        let res = CString::new("file:///tmp/").unwrap();
-        // SAFETY: valid strings and callbacks; the FMU copies what it keeps.
-        let c = unsafe {
-            fmi2Instantiate(
-                c_name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                res.as_ptr(),
-                &cb,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null(), "{:?}", messages(name));
-        Fmu { c }
-    }
-
-    fn set_real(&self, vr: u32, x: f64) -> fmi2Status {
-        unsafe { fmi2SetReal(self.c, &vr, 1, &x) }
-    }
-
-    fn set_integer(&self, vr: u32, x: i32) -> fmi2Status {
-        unsafe { fmi2SetInteger(self.c, &vr, 1, &x) }
-    }
-
-    fn get_real(&self, vr: u32) -> f64 {
-        let mut x = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr, 1, &mut x) }, OK);
-        x
-    }
-
-    /// Setup, initialisation and its end; the status of fmi2ExitInitializationMode.
-    fn initialise(&self, params: &[(u32, f64)]) -> fmi2Status {
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!(fmi2EnterInitializationMode(self.c), OK);
-        }
-        for &(v, x) in params {
-            assert_eq!(self.set_real(v, x), OK);
-        }
-        unsafe { fmi2ExitInitializationMode(self.c) }
-    }
-
-    fn step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { fmi2DoStep(self.c, t, h, 1) }
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
-    }
-}
+fmi2_recorder::in_process_fmu!(GUID);
 
 /// A strain history that excites the filter: a decaying 9.6 Hz oscillation.
 fn strain_at(k: usize) -> f64 {
@@ -125,7 +54,7 @@ fn a_step_that_is_not_a_whole_number_of_samples_is_refused() {
     assert_eq!(fmu.set_real(vr::STRAIN, 1e-4), OK);
     let before = fmu.get_real(vr::ACTUATOR_VOLTAGE);
     assert_eq!(fmu.step(0.0, 1.5e-3), ERROR);
-    let log = messages("fractional").join("\n");
+    let log = texts("fractional").join("\n");
     assert!(log.contains("step 0.0015 s"), "{log}");
     assert!(
         log.contains("not a whole multiple of sample_period"),
@@ -140,21 +69,21 @@ fn a_step_that_is_not_a_whole_number_of_samples_is_refused() {
 fn bad_parameters_are_refused_by_name() {
     let fmu = Fmu::new("badlaw");
     assert_eq!(fmu.set_integer(vr::LAW, 4), ERROR);
-    assert!(messages("badlaw").join("\n").contains("law"));
+    assert!(texts("badlaw").join("\n").contains("law"));
     let fmu = Fmu::new("nyquist");
     assert_eq!(fmu.initialise(&[(vr::PPF_FREQUENCY, 600.0)]), ERROR);
-    let log = messages("nyquist").join("\n");
+    let log = texts("nyquist").join("\n");
     assert!(log.contains("ppf_frequency = 600"), "{log}");
     let fmu = Fmu::new("limits");
     assert_eq!(
         fmu.initialise(&[(vr::VOLTAGE_MIN, 10.0), (vr::VOLTAGE_MAX, 0.0)]),
         ERROR
     );
-    assert!(messages("limits").join("\n").contains("voltage_min = 10"));
+    assert!(texts("limits").join("\n").contains("voltage_min = 10"));
     let fmu = Fmu::new("nan");
     assert_eq!(fmu.initialise(&[]), OK);
     assert_eq!(fmu.set_real(vr::STRAIN, f64::NAN), ERROR);
-    assert!(messages("nan").join("\n").contains("strain"));
+    assert!(texts("nan").join("\n").contains("strain"));
 }
 
 #[test]

@@ -3,88 +3,17 @@
 //! FMU's motor_speed at every communication point; bad parameters are refused by name; FMU
 //! states restore time and outputs.
 
-use std::ffi::CString;
 use std::ptr::null_mut;
 
 use fmi2_export::fmi_sys::fmi2::*;
-use fmi2_recorder::callbacks;
+use fmi2_recorder::texts;
 use motion_profile::description::{vr, GUID};
 use motion_profile::*;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-/// The texts of the messages instance `name` logged so far.
-fn messages(name: &str) -> Vec<String> {
-    fmi2_recorder::messages(name)
-        .into_iter()
-        .map(|m| m.text)
-        .collect()
-}
-
-struct Fmu {
-    c: fmi2Component,
-}
-
-impl Fmu {
-    fn new(name: &str) -> Fmu {
-        fmi2_recorder::watch(name);
-        let cb = callbacks();
-        let c_name = CString::new(name).unwrap();
-        let guid = CString::new(GUID).unwrap();
-        let res = CString::new("file:///tmp/").unwrap();
-        // SAFETY: valid strings and callbacks; the FMU copies what it keeps.
-        let c = unsafe {
-            fmi2Instantiate(
-                c_name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                res.as_ptr(),
-                &cb,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null(), "{:?}", messages(name));
-        Fmu { c }
-    }
-
-    fn set_real(&self, vr: u32, x: f64) -> fmi2Status {
-        unsafe { fmi2SetReal(self.c, &vr, 1, &x) }
-    }
-
-    fn set_integer(&self, vr: u32, x: i32) -> fmi2Status {
-        unsafe { fmi2SetInteger(self.c, &vr, 1, &x) }
-    }
-
-    fn get_real(&self, vr: u32) -> f64 {
-        let mut x = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr, 1, &mut x) }, OK);
-        x
-    }
-
-    /// Setup, initialisation and its end; the status of fmi2ExitInitializationMode.
-    fn initialise(&self, params: &[(u32, f64)]) -> fmi2Status {
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!(fmi2EnterInitializationMode(self.c), OK);
-        }
-        for &(v, x) in params {
-            assert_eq!(self.set_real(v, x), OK);
-        }
-        unsafe { fmi2ExitInitializationMode(self.c) }
-    }
-
-    fn step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { fmi2DoStep(self.c, t, h, 1) }
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
-    }
-}
+fmi2_recorder::in_process_fmu!(GUID);
 
 #[test]
 fn a_held_acceleration_carries_the_plant_to_the_profile_speed() {
@@ -144,21 +73,19 @@ fn outputs_are_the_library_profile() {
 fn bad_parameters_are_refused_by_name() {
     let fmu = Fmu::new("duration");
     assert_eq!(fmu.initialise(&[(vr::DURATION, 0.0)]), ERROR);
-    assert!(messages("duration").join("\n").contains("duration = 0"));
+    assert!(texts("duration").join("\n").contains("duration = 0"));
     let fmu = Fmu::new("fraction");
     assert_eq!(fmu.set_integer(vr::PROFILE, 3), OK);
     assert_eq!(fmu.initialise(&[(vr::ACCELERATION_FRACTION, 0.0)]), ERROR);
-    assert!(messages("fraction")
+    assert!(texts("fraction")
         .join("\n")
         .contains("acceleration_fraction = 0"));
     let fmu = Fmu::new("step");
     assert_eq!(fmu.initialise(&[(vr::COMMUNICATION_STEP, 0.0)]), ERROR);
-    assert!(messages("step")
-        .join("\n")
-        .contains("communication_step = 0"));
+    assert!(texts("step").join("\n").contains("communication_step = 0"));
     let fmu = Fmu::new("shape");
     assert_eq!(fmu.set_integer(vr::PROFILE, 0), ERROR);
-    assert!(messages("shape").join("\n").contains("profile"));
+    assert!(texts("shape").join("\n").contains("profile"));
 }
 
 #[test]

@@ -163,3 +163,94 @@ pub fn forget(name: &str) {
 pub fn errors_on_this_thread() -> usize {
     ERRORS_HERE.with(Cell::get)
 }
+
+/// The texts of the messages instance `name` logged so far.
+pub fn texts(name: &str) -> Vec<String> {
+    messages(name).into_iter().map(|m| m.text).collect()
+}
+
+/// Defines `struct Fmu`, one in-process instance of the FMU whose exported `fmi2…` functions
+/// are in scope where the macro is invoked (each FMU's test binary links that FMU's exports
+/// only, so the functions cannot be named here). `$guid` is the FMU's GUID.
+///
+/// The FMI types and functions resolve at the call site: import `fmi_sys::fmi2::*` (or the
+/// glue's re-export of it) there. The instance logs through this crate's recorder under the
+/// name given to `Fmu::new`; `Drop` frees it.
+#[macro_export]
+macro_rules! in_process_fmu {
+    ($guid:expr) => {
+        /// An instance of the FMU under test, freed on drop.
+        struct Fmu {
+            c: fmi2Component,
+        }
+
+        #[allow(dead_code)]
+        impl Fmu {
+            /// A co-simulation instance named `name`, its messages recorded.
+            fn new(name: &str) -> Fmu {
+                $crate::watch(name);
+                let cb = $crate::callbacks();
+                let c_name = ::std::ffi::CString::new(name).unwrap();
+                let guid = ::std::ffi::CString::new($guid).unwrap();
+                let res = ::std::ffi::CString::new("file:///tmp/").unwrap();
+                // SAFETY: valid strings and callbacks; the FMU copies what it keeps.
+                let c = unsafe {
+                    fmi2Instantiate(
+                        c_name.as_ptr(),
+                        fmi2Type_fmi2CoSimulation,
+                        guid.as_ptr(),
+                        res.as_ptr(),
+                        &cb,
+                        0,
+                        0,
+                    )
+                };
+                assert!(!c.is_null(), "{:?}", $crate::texts(name));
+                Fmu { c }
+            }
+
+            fn set_real(&self, vr: u32, x: f64) -> fmi2Status {
+                unsafe { fmi2SetReal(self.c, &vr, 1, &x) }
+            }
+
+            fn set_integer(&self, vr: u32, x: i32) -> fmi2Status {
+                unsafe { fmi2SetInteger(self.c, &vr, 1, &x) }
+            }
+
+            fn get_real(&self, vr: u32) -> f64 {
+                let mut x = f64::NAN;
+                assert_eq!(
+                    unsafe { fmi2GetReal(self.c, &vr, 1, &mut x) },
+                    fmi2Status_fmi2OK
+                );
+                x
+            }
+
+            /// Setup, initialisation with the Real `params` set, and its end; the status of
+            /// fmi2ExitInitializationMode.
+            fn initialise(&self, params: &[(u32, f64)]) -> fmi2Status {
+                unsafe {
+                    assert_eq!(
+                        fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0),
+                        fmi2Status_fmi2OK
+                    );
+                    assert_eq!(fmi2EnterInitializationMode(self.c), fmi2Status_fmi2OK);
+                }
+                for &(v, x) in params {
+                    assert_eq!(self.set_real(v, x), fmi2Status_fmi2OK);
+                }
+                unsafe { fmi2ExitInitializationMode(self.c) }
+            }
+
+            fn step(&self, t: f64, h: f64) -> fmi2Status {
+                unsafe { fmi2DoStep(self.c, t, h, 1) }
+            }
+        }
+
+        impl Drop for Fmu {
+            fn drop(&mut self) {
+                unsafe { fmi2FreeInstance(self.c) }
+            }
+        }
+    };
+}

@@ -242,6 +242,12 @@ pub fn closed_loop_matrix(
         .expect("sample")
         / scale;
     let bc = DMatrix::from_column_slice(2, 1, &ctrl.state().filter.0) / scale;
+    // A law without a filter (P) leaves the filter's two states as they are, with no input
+    // and no output: they are not part of its loop, and their identity block would show as
+    // a spurious |z| = 1. Zeroing it puts them at z = 0, out of the way.
+    if bc.iter().all(|v| *v == 0.0) && cc.iter().all(|v| *v == 0.0) {
+        ac.fill(0.0);
+    }
 
     // State: plant (np), controller (2), held voltages (delay), newest last.
     let n = np + 2 + delay;

@@ -55,6 +55,10 @@ const SWEEP_TIME: f64 = 2.0;
 /// settling time, whether the sampled loop is stable with no delay).
 type Outcome = (String, &'static str, String, f64, f64, Option<f64>, bool);
 
+/// Per set: its name, the open loop's ζ₁, then each P law's (name, ζ₁, spectral radius with
+/// one sample of delay).
+type PLoops<'a> = (&'a str, f64, Vec<(String, f64, f64)>);
+
 /// One row of the comparison.
 struct Row {
     peak: f64,
@@ -148,6 +152,7 @@ pub(super) fn study(
     let mut panels = Vec::new();
     // Per (set, move): (law, peak, residual RMS, settling), open loop first.
     let mut summary: Vec<Outcome> = Vec::new();
+    let mut p_loops: Vec<PLoops> = Vec::new();
     for set in sets.iter().rev() {
         let f1 = system.plant_f1(set)?;
         let set_laws = laws::laws(f1);
@@ -161,6 +166,13 @@ pub(super) fn study(
         );
         for (i, law) in set_laws.iter().enumerate() {
             let lm: LoopModes = laws::loop_modes(system, set, law, D1, V_MAX, f1)?;
+            if i == 0 {
+                p_loops.push((set.name, lm.zeta1, Vec::new()));
+            } else if law.key.starts_with("p") && !law.key.starts_with("ppf") {
+                if let Some(last) = p_loops.last_mut() {
+                    last.2.push((law.name.clone(), lm.zeta1, lm.radius1));
+                }
+            }
             for mv in MOVES {
                 let r = measure(system, set, mv, law)?;
                 t.row(vec![
@@ -247,12 +259,27 @@ pub(super) fn study(
             }
         }
     }
+    let p_story: Vec<String> = p_loops
+        .iter()
+        .map(|(set, open, ps)| {
+            let each: Vec<String> = ps
+                .iter()
+                .map(|(name, zeta, r1)| {
+                    format!(
+                        "{name}: ζ₁ {zeta:.4}, {} with one sample of delay (ρ = {r1:.6})",
+                        if *r1 < 1.0 { "stable" } else { "unstable" }
+                    )
+                })
+                .collect();
+            format!("{set} (open loop ζ₁ {open:.4}): {}", each.join("; "))
+        })
+        .collect();
     let _ = write!(
         cx.report,
-        "**Which controller.** {}. The P law only stiffens mode 1 (ζ₁ falls below the open \
-         loop's) and with one sample of delay Kp = 1000 N·m is unstable; no law cuts the \
-         forced first peak much at this authority (below).\n\n",
-        verdict.join("; ")
+        "**Which controller.** {}.\n\n**The P law**, against the open loop's mode-1 damping: \
+         {}. See below for how much authority a cut of the forced first peak needs.\n\n",
+        verdict.join("; "),
+        p_story.join(". ")
     );
     authority(cx, system, sets, started)
 }
