@@ -18,10 +18,11 @@
 
 use super::controllers::D1;
 use super::laws::{self, Law};
-use super::{paper, us, Ctx, CALIBRATED, V_MAX};
+use super::{paper, us, xy, Ctx, CALIBRATED, V_MAX};
 use crate::demo::output::{fmt, Table};
+use crate::demo::plot::{Panel, Series, GREY, PALETTE};
 use crate::demo::sim::{ParamSet, H};
-use crate::demo::system::{Case, Move, System};
+use crate::demo::system::{Case, LoopTrace, Move, System};
 use crate::importer::Value;
 use std::fmt::Write as _;
 
@@ -147,6 +148,8 @@ struct Row {
     reading: Reading,
     /// The move: profile B, or (iv)'s duration.
     motion: String,
+    /// The move's duration T [s].
+    duration: f64,
     uncontrolled: Extremes,
     one_sided: bool,
     controlled: Extremes,
@@ -192,6 +195,16 @@ impl Runner<'_> {
         duration: f64,
         driver: Option<bool>,
     ) -> Result<Extremes, String> {
+        Ok(self.trace(reading, duration, driver)?.extremes())
+    }
+
+    /// The run [`Runner::peak`] measures.
+    fn trace(
+        &self,
+        reading: Reading,
+        duration: f64,
+        driver: Option<bool>,
+    ) -> Result<LoopTrace, String> {
         let motion = Move {
             duration,
             ..self.base
@@ -209,7 +222,7 @@ impl Runner<'_> {
         })?;
         match tr.failure {
             Some(f) => Err(format!("{}: {f}", reading.label())),
-            None => Ok(tr.extremes()),
+            None => Ok(tr),
         }
     }
 
@@ -342,6 +355,7 @@ pub(super) fn study(
             rows.push(Row {
                 reading,
                 motion: format!("profile B, T = {:.3} s", base.duration),
+                duration: base.duration,
                 uncontrolled: open_b,
                 one_sided,
                 controlled: runner.peak(reading, base.duration, Some(one_sided))?,
@@ -374,6 +388,7 @@ pub(super) fn study(
             rows.push(Row {
                 reading,
                 motion: format!("(iv) T = {duration:.3} s"),
+                duration,
                 uncontrolled: open,
                 one_sided: case.one_sided,
                 controlled,
@@ -460,6 +475,60 @@ pub(super) fn study(
         );
     }
     write_verdict(cx, &rows, &cases, ei_link, ei_patch(false), h_half);
+    plot_text_case(cx, &runner, &rows)
+}
+
+/// Strain histories on the text's case (its uncontrolled 92.4 µε): study 4's model and the
+/// closest stable reading, each on its own matched move, open loop and under P with both
+/// drivers.
+fn plot_text_case(cx: &mut Ctx, runner: &Runner, rows: &[Row]) -> Result<(), String> {
+    let on_text = |r: &&Row| r.paper.is_some_and(|p| p.0 == 0);
+    let today = rows
+        .iter()
+        .find(|r| on_text(r) && r.reading == Reading::all()[0]);
+    let closest = rows
+        .iter()
+        .filter(|r| on_text(r) && r.radius0 < 1.0)
+        .min_by(|a, b| {
+            let e = |r: &Row| r.paper.map_or(f64::INFINITY, |p| p.1.abs());
+            e(a).total_cmp(&e(b))
+        });
+    let mut panels = Vec::new();
+    for row in [today, closest].into_iter().flatten() {
+        let mut panel = Panel::new(
+            format!(
+                "{}, {}: P at Kp = {} N·m",
+                row.reading.label(),
+                row.motion,
+                paper::SIM_CONTROLLED_KP
+            ),
+            "time t [s]",
+            "strain at the reading's sensor ε [µε]",
+        );
+        let t_max = row.duration + 1.0;
+        for (i, (name, driver)) in [
+            ("open loop", None),
+            ("one-sided", Some(true)),
+            ("both sides", Some(false)),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let tr = runner.trace(row.reading, row.duration, driver)?;
+            let (hi, lo) = tr.extremes();
+            panel.series.push(Series::line(
+                format!("{name} (+{:.1} / {:.1} µε)", us(hi), us(lo)),
+                xy(&tr.t, &tr.strain, 1e6, t_max),
+                if i == 0 { GREY } else { PALETTE[i - 1] },
+            ));
+        }
+        panels.push(panel);
+    }
+    cx.plot("paper_numbers.png", &panels, 1100, 800)?;
+    let _ = write!(
+        cx.report,
+        "![the text's case: study 4's model and the closest reading](paper_numbers.png)\n\n"
+    );
     Ok(())
 }
 
