@@ -20,14 +20,24 @@ fn element_curvature_row(mesh: &Mesh, e: usize, xi: f64) -> DVector<f64> {
 /// The curvature row a gauge at x reads when it reads `which` element at a node. Only a node
 /// with elements on both sides has a choice; elsewhere this is [`curvature_row`].
 pub fn gauge_curvature_row(mesh: &Mesh, x: f64, which: GaugeElement) -> DVector<f64> {
-    let outboard = curvature_row(mesh, x);
     let node = mesh
         .node_at(x)
         .filter(|&i| i >= 1 && i < mesh.elements().len());
-    match (node, which) {
-        (None, _) | (_, GaugeElement::Outboard) => outboard,
-        (Some(i), GaugeElement::Inboard) => element_curvature_row(mesh, i - 1, 1.0),
-        (Some(i), GaugeElement::Mean) => (outboard + element_curvature_row(mesh, i - 1, 1.0)) * 0.5,
+    let Some(i) = node else {
+        return curvature_row(mesh, x);
+    };
+    // `node_at`'s tolerance is wider than `locate`'s: within it, x may still locate in the
+    // inboard element, so the outboard reading is taken from element i itself then.
+    let outboard = if mesh.locate(x).0 == i {
+        curvature_row(mesh, x)
+    } else {
+        element_curvature_row(mesh, i, 0.0)
+    };
+    let inboard = || element_curvature_row(mesh, i - 1, 1.0);
+    match which {
+        GaugeElement::Outboard => outboard,
+        GaugeElement::Inboard => inboard(),
+        GaugeElement::Mean => (outboard + inboard()) * 0.5,
     }
 }
 
@@ -76,5 +86,40 @@ impl StrainGauge {
     /// ε for the nodal displacements δ.
     pub fn strain(&self, displacements: &DVector<f64>) -> f64 {
         self.strain_row().dot(displacements)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Parameters;
+
+    /// Just inside the actuator element, but within the node's tolerance, a gauge is on the
+    /// node: its outboard reading is the outboard element's, as at the node itself.
+    #[test]
+    fn a_gauge_within_the_nodes_tolerance_reads_the_chosen_element() {
+        let mesh = Mesh::from_parameters(&Parameters::model_ii()).unwrap();
+        let node = mesh.node_positions()[2];
+        let near = node - 5e-10;
+        assert_eq!(
+            mesh.locate(near).0,
+            1,
+            "locate puts it in the actuator element"
+        );
+        for which in [
+            GaugeElement::Outboard,
+            GaugeElement::Inboard,
+            GaugeElement::Mean,
+        ] {
+            assert_eq!(
+                gauge_curvature_row(&mesh, near, which),
+                gauge_curvature_row(&mesh, node, which),
+                "{which:?}"
+            );
+        }
+        assert_ne!(
+            gauge_curvature_row(&mesh, node, GaugeElement::Outboard),
+            gauge_curvature_row(&mesh, node, GaugeElement::Inboard)
+        );
     }
 }

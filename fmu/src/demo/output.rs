@@ -56,10 +56,16 @@ impl Table {
     }
 
     pub fn markdown(&self) -> String {
-        let widths: Vec<usize> = (0..self.header.len())
+        // A `|` inside a cell (|ε|, |E|) would end the cell: Markdown wants it escaped.
+        let escape = |cells: &[String]| -> Vec<String> {
+            cells.iter().map(|c| c.replace('|', "\\|")).collect()
+        };
+        let header = escape(&self.header);
+        let rows: Vec<Vec<String>> = self.rows.iter().map(|r| escape(r)).collect();
+        let widths: Vec<usize> = (0..header.len())
             .map(|j| {
-                std::iter::once(&self.header[j])
-                    .chain(self.rows.iter().filter_map(|r| r.get(j)))
+                std::iter::once(&header[j])
+                    .chain(rows.iter().filter_map(|r| r.get(j)))
                     .map(|c| c.chars().count())
                     .max()
                     .unwrap_or(0)
@@ -75,13 +81,13 @@ impl Table {
             s.push('\n');
             s
         };
-        let mut s = line(&self.header);
+        let mut s = line(&header);
         s.push('|');
         for w in &widths {
             let _ = write!(s, "{}|", "-".repeat(w + 2));
         }
         s.push('\n');
-        for r in &self.rows {
+        for r in &rows {
             s.push_str(&line(r));
         }
         s
@@ -117,6 +123,13 @@ mod tests {
             t.markdown(),
             "| a     | long |\n|-------|------|\n| 12345 | x    |\n"
         );
+    }
+
+    #[test]
+    fn markdown_table_escapes_bars_in_cells() {
+        let mut t = Table::new(&["|ε|"]);
+        t.row(vec!["x".into()]);
+        assert_eq!(t.markdown(), "| \\|ε\\| |\n|-------|\n| x     |\n");
     }
 
     #[test]

@@ -24,6 +24,8 @@ use crate::demo::plot::{Panel, Series, GREY, PALETTE};
 use crate::demo::sim::{ParamSet, H};
 use crate::demo::system::{Case, LoopTrace, Move, System};
 use crate::importer::Value;
+use flexible_link_piezo::model::params::PRESET_GAUGE_POSITION;
+use flexible_link_piezo::model::GaugeElement;
 use std::fmt::Write as _;
 
 mod verdict;
@@ -235,9 +237,12 @@ impl Runner<'_> {
         let mut prev = (self.base.duration.ln(), peak.ln());
         let mut t = self.base.duration * (peak / target).sqrt();
         for _ in 0..MATCH_RUNS {
-            let extremes = self
-                .peak(reading, t, None)
-                .map_err(|e| format!("the run with T = {t:.4} s failed: {e}"))?;
+            let extremes = self.peak(reading, t, None).map_err(|e| {
+                format!(
+                    "{:.1} µε: the run with T = {t:.4} s failed: {e}",
+                    us(target)
+                )
+            })?;
             let peak = largest(extremes);
             if (peak / target - 1.0).abs() < MATCH_TOLERANCE {
                 return Ok((t, extremes));
@@ -253,7 +258,9 @@ impl Runner<'_> {
             t = (now.0 + (target.ln() - now.1) / slope).exp();
         }
         Err(format!(
-            "{MATCH_RUNS} runs did not get within {MATCH_TOLERANCE:e}"
+            "{}, {:.1} µε: {MATCH_RUNS} runs did not get within {MATCH_TOLERANCE:e}",
+            reading.label(),
+            us(target)
         ))
     }
 }
@@ -287,6 +294,7 @@ pub(super) fn study(
         duration: fast[CALIBRATED],
     };
     let kp = paper::SIM_CONTROLLED_KP;
+    let gauge = PRESET_GAUGE_POSITION;
     let cases = paper_cases();
     let _ = write!(
         cx.report,
@@ -294,21 +302,23 @@ pub(super) fn study(
          The paper's simulation of Model II with Kp = {kp} N·m cuts the strain \"at Node 3\" by \
          about 75 %: in its text from {} to {} µε with a one-sided driver ({:.1} %) and {} µε \
          with both sides ({:.1} %); in Fig. 18's labels from {} to {} µε ({:.1} %). The table's \
-         first rows are study 4's model and move. This study tests four readings that could explain the gap, alone and \
-         combined, on the {} set, with the paper's P law in the controller FMU and the loop \
+         first rows are study 4's model and move. This study tests four readings that could \
+         explain the gap, alone and combined, on the {} set, with the paper's P law in the controller FMU and the loop \
          through the three FMUs as in study 7 (no delay, d₁ = {D1} N·m/V, |E| ≤ {V_MAX} V):\n\n\
          - **(i)** the gauge at node 3 = {node:.3} m, the actuator's outer node, read inside the \
            actuator element (`gauge_position` = {node:.3}, `gauge_element` = 2): a collocated \
-           sensor, where the gauge at 0.111 m is not;\n\
+           sensor, where the gauge at {gauge} m is not;\n\
          - **(ii)** the actuator element with the link's stiffness alone \
            (`actuator_stiffness` = false);\n\
          - **(iii)** a loop at {} ms instead of 1 ms (communication step and the controller's \
            `sample_period`);\n\
          - **(iv)** study 3's cycloidal π/2 profile B ({:.4} s) with its duration found again, \
-           as study 3 found it for the 0.111 m gauge, so that the uncontrolled peak at the \
+           as study 3 found it for the {gauge} m gauge, so that the uncontrolled peak at the \
            reading's sensor is the paper's {} or {} µε (to a relative {MATCH_TOLERANCE:e}).\n\n\
-         Peaks are max |ε| over the move and {AFTER_MOVE} s after; the cut is 1 − controlled / \
-         uncontrolled at the same sensor. ρ: spectral radius of the sampled loop (plant's exact \
+         Peaks: the largest +ε and the most negative −ε over the move and {AFTER_MOVE} s \
+         after. +ε is the acceleration phase's forced strain, the polarity a one-sided driver \
+         acts on (E = (Kp/d₁)ε ≥ 0); (iv) matches the larger magnitude. A cut is \
+         1 − controlled / uncontrolled at the same sensor, of +ε and of max |ε|. ρ: spectral radius of the sampled loop (plant's exact \
          discrete model at the loop's step with the identified controller), with 0 and 1 sample \
          of delay. The quasi-static cut is r/(1 + r), r = Kp·(h/2)/EI_patch, for a collocated \
          sensor (see below).\n\n",
@@ -341,12 +351,12 @@ pub(super) fn study(
         p.gauge_position = if reading.collocated {
             node
         } else {
-            flexible_link_piezo::model::params::PRESET_GAUGE_POSITION
+            PRESET_GAUGE_POSITION
         };
         p.gauge_element = if reading.collocated {
-            flexible_link_piezo::model::GaugeElement::Inboard
+            GaugeElement::Inboard
         } else {
-            flexible_link_piezo::model::GaugeElement::Outboard
+            GaugeElement::Outboard
         };
         p.actuator_stiffness = !reading.bare_patch;
         let lm = laws::loop_modes_of(system, &p, reading.step(), &law, V_MAX, f1)?;
@@ -373,8 +383,7 @@ pub(super) fn study(
                 None => {
                     let found = runner.matched(reading, target, largest(open_b));
                     if let Err(why) = &found {
-                        let who = reading.label();
-                        unreachable.push(format!("{who}, {} µε: {why}", case.uncontrolled));
+                        unreachable.push(why.clone());
                     }
                     let found = found.ok();
                     matched.push((target, found));
