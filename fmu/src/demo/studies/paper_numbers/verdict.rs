@@ -64,6 +64,11 @@ pub(super) fn write_verdict(
         .filter(|r| r.radius0 >= 1.0 && r.one_sided && r.paper.is_none())
         .map(|r| r.reading.label())
         .collect();
+    let measured_collocated: Vec<String> = rows
+        .iter()
+        .filter(|r| r.reading.collocated && r.one_sided && r.paper.is_none() && r.radius0 < 1.0)
+        .map(|r| format!("{} {:.1} %", r.reading.label(), r.cut()))
+        .collect();
     let r_stiff = kp * h_half / ei_stiff_patch;
     let r_bare = kp * h_half / ei_link;
     let _ = write!(
@@ -74,14 +79,16 @@ pub(super) fn write_verdict(
            stiffness, the loop rate or the move.\n\
          - A collocated sensor (i) does. The forced quasi-static strain is divided by 1 + r, \
            r = Kp·(h/2)/EI_patch. With the patch's own stiffness, EI_patch = {ei_stiff_patch:.3} \
-           N·m² (link {ei_link:.4} + patch {:.3}), r = {r_stiff:.2} and the cut is at most \
-           {:.1} %; with the link's alone (ii), EI_patch = {ei_link:.4} N·m², r = {r_bare:.2} \
-           and {:.1} %.\n\
+           N·m² (link {ei_link:.4} + patch {:.3}), r = {r_stiff:.2} and the quasi-static \
+           cut r/(1 + r) is {:.1} %; with the link's alone (ii), EI_patch = {ei_link:.4} N·m², \
+           r = {r_bare:.2} and {:.1} %. Measured +ε cuts of the stable collocated loops on \
+           profile B: {}.\n\
          - {}\n\n",
         best_without(&|r| !r.collocated),
         ei_stiff_patch - ei_link,
         100.0 * r_stiff / (1.0 + r_stiff),
         100.0 * r_bare / (1.0 + r_bare),
+        measured_collocated.join("; "),
         stability_story(rows, &unstable)
     );
     let one_sided_negative: Vec<String> = rows
