@@ -48,16 +48,7 @@ pub fn laws(f1: f64) -> Vec<Law> {
         name: "open loop".into(),
         values: None,
     }];
-    for kp in P_GAINS {
-        v.push(Law {
-            key: format!("p{kp}"),
-            name: format!("P, Kp = {kp} N·m"),
-            values: Some(vec![
-                ("law", Value::Integer(1)),
-                ("proportional_gain", Value::Real(kp)),
-            ]),
-        });
-    }
+    v.extend(P_GAINS.map(p));
     for kd in RATE_GAINS {
         v.push(Law {
             key: format!("rate{kd}"),
@@ -72,6 +63,18 @@ pub fn laws(f1: f64) -> Vec<Law> {
     }
     v.push(ppf(f1, 1.0));
     v
+}
+
+/// The P law E = (Kp/d₁)ε at gain `kp` [N·m per unit strain].
+pub fn p(kp: f64) -> Law {
+    Law {
+        key: format!("p{kp}"),
+        name: format!("P, Kp = {kp} N·m"),
+        values: Some(vec![
+            ("law", Value::Integer(1)),
+            ("proportional_gain", Value::Real(kp)),
+        ]),
+    }
 }
 
 /// PPF tuned for first frequency `f1` [Hz], its gain ×`scale`.

@@ -17,7 +17,7 @@
 //! patch element.
 
 use super::controllers::D1;
-use super::laws::{self, Law};
+use super::laws;
 use super::{paper, us, xy, Ctx, CALIBRATED, V_MAX};
 use crate::demo::output::{fmt, Table};
 use crate::demo::plot::{Panel, Series, GREY, PALETTE};
@@ -25,7 +25,7 @@ use crate::demo::sim::{ParamSet, H};
 use crate::demo::system::{Case, LoopTrace, Move, System};
 use crate::importer::Value;
 use flexible_link_piezo::model::params::PRESET_GAUGE_POSITION;
-use flexible_link_piezo::model::GaugeElement;
+use flexible_link_piezo::model::{GaugeElement, Parameters};
 use std::fmt::Write as _;
 
 mod verdict;
@@ -39,6 +39,11 @@ const AFTER_MOVE: f64 = 2.0;
 const MATCH_TOLERANCE: f64 = 1e-4;
 /// (iv) gives up after this many runs.
 const MATCH_RUNS: usize = 12;
+
+/// The paper's law: P at its simulated gain.
+fn p_law() -> laws::Law {
+    laws::p(paper::SIM_CONTROLLED_KP)
+}
 
 /// One combination of the readings (i)–(iii); (iv) is the move, chosen per row.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,6 +88,17 @@ impl Reading {
         } else {
             H
         }
+    }
+
+    /// `base` as the plant FMU runs it with [`Reading::plant_values`], for the linear model.
+    fn parameters(&self, base: &Parameters, node: f64) -> Parameters {
+        let mut p = base.clone();
+        if self.collocated {
+            p.gauge_position = node;
+            p.gauge_element = GaugeElement::Inboard;
+        }
+        p.actuator_stiffness = !self.bare_patch;
+        p
     }
 
     /// The plant's start values for this reading; `node` is the actuator's outer node [m].
@@ -265,18 +281,6 @@ impl Runner<'_> {
     }
 }
 
-/// The paper's law: P at its simulated gain.
-fn p_law() -> Law {
-    Law {
-        key: "p".into(),
-        name: format!("P, Kp = {} N·m", paper::SIM_CONTROLLED_KP),
-        values: Some(vec![
-            ("law", Value::Integer(1)),
-            ("proportional_gain", Value::Real(paper::SIM_CONTROLLED_KP)),
-        ]),
-    }
-}
-
 pub(super) fn study(
     cx: &mut Ctx,
     system: &System,
@@ -284,7 +288,7 @@ pub(super) fn study(
     fast: &[f64],
 ) -> Result<(), String> {
     let set = &sets[CALIBRATED];
-    let mut p = laws::plant_parameters(set, D1);
+    let p = laws::plant_parameters(set, D1);
     let node = p.clamp.length + p.actuator.length;
     let base = Move {
         key: "profile_b",
@@ -348,18 +352,14 @@ pub(super) fn study(
     let mut rows: Vec<Row> = Vec::new();
     let mut unreachable: Vec<String> = Vec::new();
     for reading in Reading::all() {
-        p.gauge_position = if reading.collocated {
-            node
-        } else {
-            PRESET_GAUGE_POSITION
-        };
-        p.gauge_element = if reading.collocated {
-            GaugeElement::Inboard
-        } else {
-            GaugeElement::Outboard
-        };
-        p.actuator_stiffness = !reading.bare_patch;
-        let lm = laws::loop_modes_of(system, &p, reading.step(), &law, V_MAX, f1)?;
+        let lm = laws::loop_modes_of(
+            system,
+            &reading.parameters(&p, node),
+            reading.step(),
+            &law,
+            V_MAX,
+            f1,
+        )?;
         let open_b = runner.peak(reading, base.duration, None)?;
         for one_sided in [true, false] {
             rows.push(Row {
@@ -487,6 +487,15 @@ pub(super) fn study(
     plot_text_case(cx, &runner, &rows)
 }
 
+/// The row stable with no delay whose controlled +ε peak is nearest paper case `case`'s
+/// controlled figure, and how far off it is (relative).
+fn closest(rows: &[Row], case: usize) -> Option<(&Row, f64)> {
+    rows.iter()
+        .filter(|r| r.radius0 < 1.0)
+        .filter_map(|r| r.paper.filter(|p| p.0 == case).map(|p| (r, p.1)))
+        .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+}
+
 /// Strain histories on the text's case (its uncontrolled 92.4 µε): study 4's model and the
 /// closest stable reading, each on its own matched move, open loop and under P with both
 /// drivers.
@@ -495,15 +504,9 @@ fn plot_text_case(cx: &mut Ctx, runner: &Runner, rows: &[Row]) -> Result<(), Str
     let today = rows
         .iter()
         .find(|r| on_text(r) && r.reading == Reading::all()[0]);
-    let closest = rows
-        .iter()
-        .filter(|r| on_text(r) && r.radius0 < 1.0)
-        .min_by(|a, b| {
-            let e = |r: &Row| r.paper.map_or(f64::INFINITY, |p| p.1.abs());
-            e(a).total_cmp(&e(b))
-        });
+    let nearest = closest(rows, 0).map(|(r, _)| r);
     let mut panels = Vec::new();
-    for row in [today, closest].into_iter().flatten() {
+    for row in [today, nearest].into_iter().flatten() {
         let mut panel = Panel::new(
             format!(
                 "{}, {}: P at Kp = {} N·m",

@@ -1,7 +1,7 @@
 //! Study 8's verdict, written from the measured rows: the closest stable match to each of the
 //! paper's cases, what the readings show, and what remains unexplained.
 
-use super::{us, Ctx, PaperCase, Reading, Row, FAST_STEP};
+use super::{closest, us, Ctx, PaperCase, Reading, Row, FAST_STEP};
 use crate::demo::studies::paper;
 use std::fmt::Write as _;
 
@@ -23,12 +23,7 @@ pub(super) fn write_verdict(
     );
     let stable = |r: &&Row| r.radius0 < 1.0;
     for (i, case) in cases.iter().enumerate() {
-        let best = rows
-            .iter()
-            .filter(stable)
-            .filter_map(|r| r.paper.filter(|p| p.0 == i).map(|p| (r, p.1)))
-            .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
-        if let Some((r, e)) = best {
+        if let Some((r, e)) = closest(rows, i) {
             let _ = writeln!(
                 cx.report,
                 "- {}: {} → {} µε ({:.1} %). Closest: **{}**, +ε {:.1} → {:.1} µε ({:.1} %; \
@@ -97,15 +92,7 @@ pub(super) fn write_verdict(
         .map(|r| format!("{} {:+.1} %", r.reading.label(), -r.cut_negative()))
         .collect();
     // The text's two drivers from its one uncontrolled peak, against the closest reading's.
-    let text_best = rows
-        .iter()
-        .filter(stable)
-        .filter(|r| r.paper.is_some_and(|p| p.0 == 0))
-        .min_by(|a, b| {
-            let e = |r: &Row| r.paper.map_or(f64::INFINITY, |p| p.1.abs());
-            e(a).total_cmp(&e(b))
-        });
-    let drivers = text_best.and_then(|best| {
+    let drivers = closest(rows, 0).and_then(|(best, _)| {
         let both = rows.iter().find(|r| {
             r.reading == best.reading && r.paper.is_some_and(|p| p.0 == 1) && !r.one_sided
         })?;
