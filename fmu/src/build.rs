@@ -1,42 +1,22 @@
-//! `cargo fmu build` as a library function: builds every FMU crate of [`FMUS`] in release and
+//! `cargo fmu build` as a library function: builds every FMU package of the workspace (each
+//! member that declares `[package.metadata.fmu]`, found by `fmu_discovery`) in release and
 //! packs each one's `<modelIdentifier>.fmu` (its `modelDescription.xml` verbatim, the cdylib as
 //! `binaries/linux64/<modelIdentifier>.so`, `documentation/index.html`), reproducibly.
 
 use crate::{docs, pack};
 use fmi2_description::ModelDescription;
+use fmu_discovery::FmuPackage;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// One FMU of the workspace: a crate with its own `modelDescription.xml` and a cdylib.
-#[derive(Clone, Copy, Debug)]
-pub struct FmuCrate {
-    /// The cargo package name (`cargo build -p <package>`).
-    pub package: &'static str,
-    /// The crate's directory relative to the workspace root (holds `modelDescription.xml`).
-    pub crate_dir: &'static str,
-    /// The file name of the cdylib cargo writes to `target/release/`.
-    pub library: &'static str,
+/// Every FMU package of the workspace (its `[package.metadata.fmu]`), the plant first.
+pub fn fmu_packages(root: &Path) -> Result<Vec<FmuPackage>, String> {
+    let fmus = fmu_discovery::discover(&root.join("Cargo.toml"))?;
+    if fmus.is_empty() {
+        return Err("no workspace package declares [package.metadata.fmu]".into());
+    }
+    Ok(fmus)
 }
-
-/// Every FMU `cargo fmu build` builds and packs. The first is the plant, the one the
-/// cross-check files and the demo are about.
-pub const FMUS: &[FmuCrate] = &[
-    FmuCrate {
-        package: "flexible-link-piezo",
-        crate_dir: ".",
-        library: "libflexible_link_piezo.so",
-    },
-    FmuCrate {
-        package: "flexible-link-controller",
-        crate_dir: "crates/controller",
-        library: "libflexible_link_controller.so",
-    },
-    FmuCrate {
-        package: "motion-profile",
-        crate_dir: "crates/motion",
-        library: "libmotion_profile.so",
-    },
-];
 
 /// What `cargo fmu build` is asked to do.
 #[derive(Clone, Debug, Default)]
@@ -154,11 +134,11 @@ fn fmu_entries(md_bytes: &[u8], md: &ModelDescription, id: &str, lib: Vec<u8>) -
     ]
 }
 
-fn run_cargo(root: &Path) -> Result<(), String> {
+fn run_cargo(root: &Path, fmus: &[FmuPackage]) -> Result<(), String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut args = vec!["build", "--release"];
-    for f in FMUS {
-        args.extend(["-p", f.package]);
+    for f in fmus {
+        args.extend(["-p", f.package.as_str()]);
     }
     args.push("--lib");
     eprintln!("cargo fmu: cargo {}", args.join(" "));
@@ -175,23 +155,30 @@ fn run_cargo(root: &Path) -> Result<(), String> {
 
 /// Packs one FMU crate's library into `out_dir/<modelIdentifier>.fmu` (or `out` if given).
 fn pack_one(
-    root: &Path,
     target: &Path,
-    fmu: &FmuCrate,
+    fmu: &FmuPackage,
     out_dir: &Path,
     out: Option<&Path>,
 ) -> Result<Packed, String> {
-    let lib_path = target.join("release").join(fmu.library);
+    let lib_path = target.join("release").join(&fmu.library_file);
     let lib = std::fs::read(&lib_path).map_err(|e| {
         format!(
             "cannot read {}: {e} (run without --no-cargo to build it)",
             lib_path.display()
         )
     })?;
-    let (md_bytes, md) = read_description(&root.join(fmu.crate_dir))?;
+    let (md_bytes, md) = read_description(&fmu.dir)?;
     let id = check_description(&md)
         .map_err(|e| format!("{}: {e}", fmu.package))?
         .to_string();
+    if id != fmu.model_identifier() {
+        return Err(format!(
+            "{}: modelDescription.xml's modelIdentifier {id:?} is not the manifest's \
+             [package.metadata.fmu] model-identifier {:?}",
+            fmu.package,
+            fmu.model_identifier()
+        ));
+    }
     let missing = missing_symbols(&lib);
     if !missing.is_empty() {
         eprintln!(
@@ -227,22 +214,26 @@ fn pack_one(
     })
 }
 
-/// Builds (unless `no_cargo`) and packs every FMU of [`FMUS`]; the plant comes first.
+/// Builds (unless `no_cargo`) and packs every FMU package; the plant comes first.
 pub fn build_fmus(options: &Options) -> Result<Vec<Packed>, String> {
     let root = workspace_root();
     let target = target_dir(&root);
+    let fmus = fmu_packages(&root)?;
     if !options.no_cargo {
-        run_cargo(&root)?;
+        run_cargo(&root, &fmus)?;
     }
     let out_dir = match options.out.as_deref().map(Path::parent) {
         Some(Some(dir)) => dir.to_path_buf(),
         _ => target.join("fmu"),
     };
-    FMUS.iter()
-        .enumerate()
-        .map(|(i, fmu)| {
-            let out = if i == 0 { options.out.as_deref() } else { None };
-            pack_one(&root, &target, fmu, &out_dir, out)
+    fmus.iter()
+        .map(|fmu| {
+            let out = if fmu.is_root {
+                options.out.as_deref()
+            } else {
+                None
+            };
+            pack_one(&target, fmu, &out_dir, out)
         })
         .collect()
 }
@@ -291,19 +282,17 @@ mod tests {
     fn every_fmu_crate_has_a_description_and_a_distinct_identifier() {
         let root = workspace_root();
         let mut ids = Vec::new();
-        for f in FMUS {
-            let (_, md) = read_description(&root.join(f.crate_dir)).unwrap();
+        let fmus = fmu_packages(&root).unwrap();
+        for f in &fmus {
+            let (_, md) = read_description(&f.dir).unwrap();
             ids.push(check_description(&md).unwrap().to_string());
-            assert!(f.library.starts_with("lib") && f.library.ends_with(".so"));
+            assert_eq!(ids.last().map(String::as_str), Some(f.model_identifier()));
         }
         let n = ids.len();
         ids.sort();
         ids.dedup();
         assert_eq!(ids.len(), n, "two FMUs share a model identifier");
-        assert_eq!(
-            FMUS[0].package, "flexible-link-piezo",
-            "the plant comes first"
-        );
+        assert!(fmus[0].is_root, "the plant (the root package) comes first");
     }
 
     #[test]
