@@ -114,7 +114,13 @@ fn missing_symbols(lib: &[u8]) -> Vec<&'static str> {
 }
 
 /// The archive's entries, from the description's bytes and the library's.
-fn fmu_entries(md_bytes: &[u8], md: &ModelDescription, id: &str, lib: Vec<u8>) -> Vec<pack::Entry> {
+fn fmu_entries(
+    md_bytes: &[u8],
+    md: &ModelDescription,
+    id: &str,
+    lib: Vec<u8>,
+    overview: Option<&str>,
+) -> Vec<pack::Entry> {
     vec![
         pack::Entry {
             name: "modelDescription.xml".into(),
@@ -128,7 +134,7 @@ fn fmu_entries(md_bytes: &[u8], md: &ModelDescription, id: &str, lib: Vec<u8>) -
         },
         pack::Entry {
             name: "documentation/index.html".into(),
-            data: docs::index_html(md).into_bytes(),
+            data: docs::index_html(md, overview).into_bytes(),
             mode: 0o644,
         },
     ]
@@ -187,7 +193,20 @@ fn pack_one(
             missing.join(", ")
         );
     }
-    let bytes = pack::pack(&fmu_entries(&md_bytes, &md, &id, lib))
+    let overview = match &fmu.metadata.overview {
+        None => None,
+        Some(file) => {
+            let path = fmu.dir.join(file);
+            Some(std::fs::read_to_string(&path).map_err(|e| {
+                format!(
+                    "{}: [package.metadata.fmu] overview {}: {e}",
+                    fmu.package,
+                    path.display()
+                )
+            })?)
+        }
+    };
+    let bytes = pack::pack(&fmu_entries(&md_bytes, &md, &id, lib, overview.as_deref()))
         .map_err(|e| format!("cannot write the archive: {e}"))?;
     let out = out.map_or_else(|| out_dir.join(format!("{id}.fmu")), Path::to_path_buf);
     if let Some(dir) = out.parent() {
@@ -303,8 +322,8 @@ mod tests {
         let md = ModelDescription::parse(std::str::from_utf8(xml).unwrap()).unwrap();
         let lib = vec![1u8, 2, 3, 4];
         let id = "FlexibleLinkPiezo";
-        let a = pack::pack(&fmu_entries(xml, &md, id, lib.clone())).unwrap();
-        let b = pack::pack(&fmu_entries(xml, &md, id, lib)).unwrap();
+        let a = pack::pack(&fmu_entries(xml, &md, id, lib.clone(), None)).unwrap();
+        let b = pack::pack(&fmu_entries(xml, &md, id, lib, None)).unwrap();
         assert_eq!(a, b);
         let mut z = zip::ZipArchive::new(std::io::Cursor::new(a)).unwrap();
         let mut names: Vec<String> = (0..z.len())

@@ -83,26 +83,9 @@ fn html_row(out: &mut String, v: &Variable) {
     );
 }
 
-/// What the plant is, for its documentation page.
-const PLANT_OVERVIEW: &str = r#"<h2>What the model is</h2>
-<p>A horizontal aluminium link is clamped on the shaft of a servo motor and swings in the
-horizontal plane. A multilayer piezoelectric actuator bonded near the root bends the link against
-its vibration, and a strain gauge 0.111&nbsp;m from the motor axis measures the surface strain.
-The motor's angular acceleration is prescribed by the master (input <code>motor_acceleration</code>);
-the motor angle and speed are integrated from it. The link is modelled with two-node
-Euler&ndash;Bernoulli beam finite elements in the rotating frame, with stiffness-proportional
-damping, the inertial load of the rotation and the centrifugal softening term; centrifugal
-(geometric) stiffening can be switched on. The actuator applies a pair of opposite bending moments
-<i>m</i> = <i>d</i><sub>1</sub>&middot;<i>E</i> at the nodes that bound it, with <i>E</i> the
-input <code>actuator_voltage</code> after the driver's limits.</p>
-<p>Two meshes (parameter <code>model</code>): 1 = Model&nbsp;I, clamp part and bare link
-(6 elements, no actuator); 2 = Model&nbsp;II, with the actuator element (22 elements).
-<code>mesh_refinement</code> splits every element further. The calculated parameters
-<code>natural_frequency[i]</code> are the model's natural frequencies at the initial hub speed.</p>
-"#;
-
-/// The whole `documentation/index.html`.
-pub fn index_html(md: &ModelDescription) -> String {
+/// The whole `documentation/index.html`: `overview` (an HTML fragment the package supplies)
+/// after the description's own text.
+pub fn index_html(md: &ModelDescription, overview: Option<&str>) -> String {
     let title = if md.model_name.is_empty() {
         "FMU".to_string()
     } else {
@@ -133,9 +116,10 @@ pre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}
         t = html_escape(&title),
         d = html_escape(&md.description)
     );
-    // The plant's own overview; the other FMUs are described by their descriptions' text.
-    if md.cs_model_identifier.as_deref() == Some(flexible_link_piezo::MODEL_IDENTIFIER) {
-        h.push_str(PLANT_OVERVIEW);
+    // The package's own overview (`[package.metadata.fmu] overview`), if it has one; otherwise
+    // the description's text above says what the FMU is.
+    if let Some(overview) = overview {
+        h.push_str(overview);
     }
 
     h.push_str("<h2>Interface</h2>\n<table>\n");
@@ -260,7 +244,10 @@ mod tests {
     #[test]
     fn html_has_every_variable_escaped_and_no_raw_markup_from_the_xml() {
         let md = ModelDescription::parse(MD).unwrap();
-        let h = index_html(&md);
+        let h = index_html(&md, None);
+        assert!(!h.contains("<h2>What the model is"));
+        assert!(index_html(&md, Some("<h2>What the model is</h2>"))
+            .contains("<h2>What the model is</h2>"));
         assert!(h.contains("<title>M&amp;N"));
         assert!(h.contains("desc &lt;b&gt;"));
         assert!(!h.contains("desc <b>"));

@@ -72,14 +72,9 @@ enum Commands {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
         args: Vec<String>,
     },
-    /// Write target/fmu/FlexibleLinkSystem.ssp, the closed loop as an SSP 1.0 archive, from the
-    /// packed FMUs (`cargo fmu build` writes it too; `cargo fmu ssp --help` for its options).
-    #[command(disable_help_flag = true)]
-    Ssp {
-        /// The options of `cargo fmu ssp` (see its --help).
-        #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
-        args: Vec<String>,
-    },
+    /// Write one system of systems/ (default FlexibleLinkSystem, the closed loop) as an SSP 1.0
+    /// archive over the packed FMUs; `cargo fmu build` writes every system.
+    Ssp(ssp::SspArgs),
     /// Print the variables table (Markdown) generated from modelDescription.xml.
     Variables {
         /// Replace the generated table in README.md instead of printing it.
@@ -98,8 +93,7 @@ fn build_command(options: &build::Options) -> Result<(), String> {
     // packed under those names (not for `--out`).
     if options.out.is_none() {
         let fmu_dir = plant.path.parent().ok_or("the FMU has no directory")?;
-        let system = ssp::closed_loop_system(ssp::SHOWCASE_STOP_TIME, ssp::SHOWCASE_STEP)?;
-        ssp::write(&system, fmu_dir, &fmu_dir.join(ssp::SSP_FILE))?;
+        ssp::write_all(&build::workspace_root(), fmu_dir)?;
     }
     Ok(())
 }
@@ -129,7 +123,10 @@ fn main() -> ExitCode {
         Commands::Linearize { args } => {
             linearize::run(&args, &build::target_dir(&build::workspace_root()))
         }
-        Commands::Ssp { args } => ssp::run(&args, &build::target_dir(&build::workspace_root())),
+        Commands::Ssp(args) => {
+            let root = build::workspace_root();
+            ssp::run(&args, &root, &build::target_dir(&root))
+        }
         Commands::Variables { write_readme } => variables_command(write_readme),
     };
     match result {

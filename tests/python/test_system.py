@@ -106,7 +106,8 @@ def ssp_resources(ssp_file, tmp_path):
 @pytest.fixture(scope="session")
 def plant_only_ssp(fmu_file, tmp_path_factory):
     out = tmp_path_factory.mktemp("ssp") / "PlantOnly.ssp"
-    cargo_fmu("ssp", "--plant-only", "--voltage", str(HELD_VOLTAGE), "--stop", "1", "--out", str(out))
+    cargo_fmu("ssp", "--system", "FlexibleLinkPlantOnly", "--set", f"plant.actuator_voltage={HELD_VOLTAGE}",
+              "--stop", "1", "--out", str(out))
     return out
 
 

@@ -5,6 +5,7 @@
 //! ```toml
 //! [package.metadata.fmu]
 //! model-identifier = "FlexibleLinkController"
+//! overview = "docs/overview.html"   # optional: an HTML fragment for documentation/index.html
 //! ```
 //!
 //! and keeps its `modelDescription.xml` beside that manifest and a `cdylib` target. The
@@ -24,6 +25,10 @@ use serde::Deserialize;
 pub struct FmuMetadata {
     /// The model identifier: the archive's and the shared library's base name.
     pub model_identifier: String,
+    /// An HTML fragment (a file relative to the package's folder) that the packer puts on the
+    /// FMU's `documentation/index.html` after the description's text.
+    #[serde(default)]
+    pub overview: Option<PathBuf>,
 }
 
 /// One FMU package of the workspace.

@@ -1,5 +1,6 @@
-//! `cargo fmu ssp`: the closed-loop system as an SSP 1.0 archive,
-//! `target/fmu/FlexibleLinkSystem.ssp`: `SystemStructure.ssd` and the FMUs under `resources/`.
+//! `cargo fmu ssp`: a system of packed FMUs as an SSP 1.0 archive, `target/fmu/<name>.ssp`:
+//! `SystemStructure.ssd` and the FMUs under `resources/`. The systems are data, one file each
+//! in `systems/` ([`spec`]); `cargo fmu build` writes every one of them.
 //!
 //! The SSD names each component's connectors as its FMU's variables (checked against the
 //! `modelDescription.xml` inside each FMU), binds parameters with an inline ParameterSet, and
@@ -16,8 +17,7 @@ use quick_xml::Writer;
 
 use crate::pack;
 
-/// The archive's file name under `target/fmu/`.
-pub const SSP_FILE: &str = "FlexibleLinkSystem.ssp";
+pub mod spec;
 
 const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
 const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
@@ -304,225 +304,97 @@ pub fn write(system: &System, fmu_dir: &Path, out: &Path) -> Result<(), String> 
     Ok(())
 }
 
-/// The default location: `<target>/fmu/FlexibleLinkSystem.ssp`.
-pub fn default_out(target: &Path) -> PathBuf {
-    target.join("fmu").join(SSP_FILE)
+/// Where `cargo fmu` writes the system `name`: `<target>/fmu/<name>.ssp`.
+pub fn default_out(target: &Path, name: &str) -> PathBuf {
+    target.join("fmu").join(format!("{name}.ssp"))
 }
 
-/// Instance names of the system's components.
-pub const PLANT: &str = "plant";
-/// The controller's instance name.
-pub const CONTROLLER: &str = "controller";
-/// The motion profile's instance name.
-pub const MOTION: &str = "motion";
-
-/// The plant FMU's file name.
-pub const PLANT_FMU: &str = "FlexibleLinkPiezo.fmu";
-/// The controller FMU's file name.
-pub const CONTROLLER_FMU: &str = "FlexibleLinkController.fmu";
-/// The motion profile FMU's file name.
-pub const MOTION_FMU: &str = "MotionProfile.fmu";
-
-fn connectors(list: &[(&str, &'static str)]) -> Vec<(String, &'static str)> {
-    list.iter().map(|(n, k)| (n.to_string(), *k)).collect()
-}
-
-/// The plant with the connectors the system uses and observes. `held_voltage`: bind
-/// actuator_voltage to this start value (for a system without a controller).
-pub fn plant(held_voltage: Option<f64>) -> Component {
-    // Alone (a held voltage), the plant has only outputs: an input connector that nothing
-    // feeds is one that fmpy's simulate_ssp cannot resolve, and a held voltage is a bound start
-    // value (a master that feeds each input connector would overwrite it).
-    let mut list = Vec::new();
-    if held_voltage.is_none() {
-        list.extend([
-            ("motor_acceleration", "input"),
-            ("actuator_voltage", "input"),
-        ]);
+/// Writes every system of `systems/` over the FMUs packed in `fmu_dir`, each as
+/// `<fmu_dir>/<name>.ssp`; returns the archives' paths.
+pub fn write_all(root: &Path, fmu_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut written = Vec::new();
+    for path in spec::system_files(&spec::systems_dir(root))? {
+        let file = spec::read(&path)?;
+        let system = spec::resolve(&file, fmu_dir)?;
+        let out = fmu_dir.join(format!("{}.ssp", system.name));
+        write(&system, fmu_dir, &out)?;
+        written.push(out);
     }
-    list.extend([
-        ("strain", "output"),
-        ("tip_deflection", "output"),
-        ("motor_speed", "output"),
-    ]);
-    Component {
-        name: PLANT.into(),
-        fmu_file: PLANT_FMU.into(),
-        connectors: connectors(&list),
-        parameters: held_voltage
-            .map(|v| vec![("actuator_voltage".to_string(), Value::Real(v))])
-            .unwrap_or_default(),
+    Ok(written)
+}
+
+/// `cargo fmu ssp`'s arguments.
+#[derive(clap::Args, Debug)]
+pub struct SspArgs {
+    /// The system: a file stem of systems/ or a path to a system file.
+    #[arg(long, default_value = SSP_SYSTEM)]
+    pub system: String,
+    /// Rebind a value: COMPONENT.VARIABLE=VALUE (true, false or a number); repeatable.
+    #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
+    pub set: Vec<String>,
+    /// DefaultExperiment stopTime [s] (default: the system file's).
+    #[arg(long)]
+    pub stop: Option<f64>,
+    /// Fixed communication step [s] (default: the system file's).
+    #[arg(long)]
+    pub step: Option<f64>,
+    /// Archive path (default: <target>/fmu/<system name>.ssp).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// The system `cargo fmu ssp` writes when none is named.
+pub const SSP_SYSTEM: &str = "FlexibleLinkSystem";
+
+/// Applies `--set COMPONENT.VARIABLE=VALUE` to a system file.
+pub fn rebind(file: &mut spec::SystemFile, assignment: &str) -> Result<(), String> {
+    let (path, text) = assignment
+        .split_once('=')
+        .ok_or_else(|| format!("--set {assignment:?}: expected COMPONENT.VARIABLE=VALUE"))?;
+    let (component, variable) = path
+        .split_once('.')
+        .ok_or_else(|| format!("--set {assignment:?}: {path:?} is not COMPONENT.VARIABLE"))?;
+    let names: Vec<&str> = file.components.iter().map(|c| c.name.as_str()).collect();
+    let names = names.join(", ");
+    let c = file
+        .components
+        .iter_mut()
+        .find(|c| c.name == component)
+        .ok_or_else(|| {
+            format!("--set {assignment:?}: no component {component:?} (the system has {names})")
+        })?;
+    let value = spec::parse_literal(text).map_err(|e| format!("--set {assignment:?}: {e}"))?;
+    c.parameters.insert(variable.to_string(), value);
+    Ok(())
+}
+
+/// `cargo fmu ssp`: one system file, with its bindings and experiment overridden as asked,
+/// written over the FMUs packed in `<target>/fmu/`.
+pub fn run(args: &SspArgs, root: &Path, target: &Path) -> Result<(), String> {
+    let path = spec::find_system(&spec::systems_dir(root), &args.system)?;
+    let mut file = spec::read(&path)?;
+    for assignment in &args.set {
+        rebind(&mut file, assignment)?;
     }
-}
-
-/// The plant alone under a held actuator voltage: the system with one component.
-pub fn plant_only_system(held_voltage: f64, stop_time: f64, step_size: f64) -> System {
-    System {
-        name: "FlexibleLinkSystem".into(),
-        components: vec![plant(Some(held_voltage))],
-        connections: Vec::new(),
-        start_time: 0.0,
-        stop_time,
-        step_size,
+    if let Some(stop) = args.stop {
+        file.experiment.stop_time = stop;
     }
-}
-
-fn link(from: (&str, &str), to: (&str, &str)) -> Connection {
-    Connection {
-        from: (from.0.into(), from.1.into()),
-        to: (to.0.into(), to.1.into()),
+    if let Some(step) = args.step {
+        file.experiment.step_size = step;
     }
-}
-
-/// The three connections of the closed loop: motion → plant θ̈, plant strain → controller,
-/// controller voltage → plant.
-pub fn loop_connections() -> Vec<Connection> {
-    vec![
-        link(
-            (MOTION, "motor_acceleration"),
-            (PLANT, "motor_acceleration"),
-        ),
-        link((PLANT, "strain"), (CONTROLLER, "strain")),
-        link(
-            (CONTROLLER, "actuator_voltage"),
-            (PLANT, "actuator_voltage"),
-        ),
-    ]
-}
-
-/// `cargo fmu ssp [--plant-only] [--voltage V] [--stop T] [--step H] [--out PATH]`.
-pub fn run(args: &[String], target: &Path) -> Result<(), String> {
-    use clap::{value_parser, Arg, ArgAction, Command};
-    let m = Command::new("ssp")
-        .about("Write target/fmu/FlexibleLinkSystem.ssp (SSP 1.0) from the packed FMUs")
-        .arg(
-            Arg::new("plant-only")
-                .long("plant-only")
-                .action(ArgAction::SetTrue)
-                .help("The plant alone, its actuator_voltage bound to --voltage"),
-        )
-        .arg(
-            Arg::new("voltage")
-                .long("voltage")
-                .value_parser(value_parser!(f64))
-                .default_value("50")
-                .help("Held voltage of --plant-only [V]"),
-        )
-        .arg(
-            Arg::new("stop")
-                .long("stop")
-                .value_parser(value_parser!(f64))
-                .default_value("10")
-                .help("DefaultExperiment stopTime [s]"),
-        )
-        .arg(
-            Arg::new("step")
-                .long("step")
-                .value_parser(value_parser!(f64))
-                .default_value("0.001")
-                .help("Fixed communication step [s]"),
-        )
-        .arg(
-            Arg::new("stiffening")
-                .long("stiffening")
-                .action(ArgAction::SetTrue)
-                .help("Bind the plant's geometric_stiffening to true"),
-        )
-        .arg(
-            Arg::new("out")
-                .long("out")
-                .value_parser(value_parser!(PathBuf))
-                .help("Archive path (default: <target>/fmu/FlexibleLinkSystem.ssp)"),
-        )
-        .no_binary_name(true)
-        .try_get_matches_from(args)
-        .map_err(|e| e.to_string())?;
-    let get = |k: &str| *m.get_one::<f64>(k).expect("has a default");
-    let (stop, step) = (get("stop"), get("step"));
+    let (stop, step) = (file.experiment.stop_time, file.experiment.step_size);
     if !(step.is_finite() && step > 0.0 && stop.is_finite() && stop >= step) {
         return Err(format!(
             "--step {step} and --stop {stop}: need 0 < step <= stop"
         ));
     }
-    let mut system = if m.get_flag("plant-only") {
-        plant_only_system(get("voltage"), stop, step)
-    } else {
-        closed_loop_system(stop, step)?
-    };
-    if m.get_flag("stiffening") {
-        let plant = system.components.iter_mut().find(|c| c.name == PLANT);
-        if let Some(p) = plant {
-            p.parameters
-                .push(("geometric_stiffening".into(), Value::Boolean(true)));
-        }
-    }
-    let out = m
-        .get_one::<PathBuf>("out")
-        .cloned()
-        .unwrap_or_else(|| default_out(target));
-    write(&system, &target.join("fmu"), &out)
-}
-
-/// The showcase run the archive's DefaultExperiment describes: 10 s.
-pub const SHOWCASE_STOP_TIME: f64 = 10.0;
-/// Its fixed communication step, also the controller's sample period [s].
-pub const SHOWCASE_STEP: f64 = 1e-3;
-/// The move: bang-bang, a quarter turn in 0.3 s.
-pub const MOVE_DURATION: f64 = 0.3;
-/// PPF tuning: the filter's damping ratio ζf.
-pub const PPF_DAMPING: f64 = 0.5;
-/// PPF tuning: the gain Gp [N·m per unit strain].
-pub const PPF_GAIN: f64 = 2000.0;
-/// The actuator's constant d1 the controller divides its moment by [N·m/V] (the plant's default).
-pub const PIEZO_CONSTANT: f64 = 1e-3;
-
-/// The closed loop a user opens first: Table I values, a bang-bang 90° move in 0.3 s, PPF
-/// tuned by the rule ωf = ω1 (the plant's first natural frequency, computed here from the same
-/// model the plant FMU runs), ζf = 0.5, Gp = 2000 N·m, sampled every step.
-pub fn closed_loop_system(stop_time: f64, step_size: f64) -> Result<System, String> {
-    let link = flexible_link_piezo::model::FlexibleLink::new(
-        &flexible_link_piezo::model::Parameters::default(),
-    )
-    .map_err(|e| format!("the plant's default parameters: {e}"))?;
-    let f1 = *link
-        .initial_natural_frequencies()
-        .first()
-        .ok_or("the plant has no mode")?;
-    Ok(System {
-        name: "FlexibleLinkSystem".into(),
-        components: vec![
-            Component {
-                name: MOTION.into(),
-                fmu_file: MOTION_FMU.into(),
-                connectors: connectors(&[("motor_acceleration", "output")]),
-                // θ̈ averaged over each of the master's steps.
-                parameters: vec![
-                    ("profile".into(), Value::Integer(2)),
-                    ("angle".into(), Value::Real(std::f64::consts::FRAC_PI_2)),
-                    ("duration".into(), Value::Real(MOVE_DURATION)),
-                    ("communication_step".into(), Value::Real(step_size)),
-                ],
-            },
-            plant(None),
-            Component {
-                name: CONTROLLER.into(),
-                fmu_file: CONTROLLER_FMU.into(),
-                connectors: connectors(&[("strain", "input"), ("actuator_voltage", "output")]),
-                parameters: vec![
-                    ("law".into(), Value::Integer(3)),
-                    ("ppf_frequency".into(), Value::Real(f1)),
-                    ("ppf_damping".into(), Value::Real(PPF_DAMPING)),
-                    ("ppf_gain".into(), Value::Real(PPF_GAIN)),
-                    ("piezo_constant".into(), Value::Real(PIEZO_CONSTANT)),
-                    ("sample_period".into(), Value::Real(step_size)),
-                ],
-            },
-        ],
-        connections: loop_connections(),
-        start_time: 0.0,
-        stop_time,
-        step_size,
-    })
+    let fmu_dir = target.join("fmu");
+    let system = spec::resolve(&file, &fmu_dir)?;
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| default_out(target, &system.name));
+    write(&system, &fmu_dir, &out)
 }
 
 #[cfg(test)]

@@ -10,7 +10,7 @@ fn description(vars: &str) -> ModelDescription {
     .unwrap()
 }
 
-const PLANT_VARS: &str = r#"
+pub(super) const PLANT_VARS: &str = r#"
     <ScalarVariable name="motor_acceleration" valueReference="1" causality="input"><Real start="0"/></ScalarVariable>
     <ScalarVariable name="actuator_voltage" valueReference="2" causality="input"><Real start="0"/></ScalarVariable>
     <ScalarVariable name="strain" valueReference="10" causality="output"><Real/></ScalarVariable>
@@ -19,9 +19,94 @@ const PLANT_VARS: &str = r#"
     <ScalarVariable name="model" valueReference="200" causality="parameter" variability="fixed"><Integer start="2"/></ScalarVariable>
     <ScalarVariable name="geometric_stiffening" valueReference="300" causality="parameter" variability="fixed"><Boolean start="false"/></ScalarVariable>"#;
 
+fn connectors(list: &[(&str, &'static str)]) -> Vec<(String, &'static str)> {
+    list.iter().map(|(n, k)| (n.to_string(), *k)).collect()
+}
+
+/// The plant with its loop connectors (`held_voltage`: none, the voltage bound instead).
+fn plant(held_voltage: Option<f64>) -> Component {
+    let mut list = Vec::new();
+    if held_voltage.is_none() {
+        list.extend([
+            ("motor_acceleration", "input"),
+            ("actuator_voltage", "input"),
+        ]);
+    }
+    list.extend([
+        ("strain", "output"),
+        ("tip_deflection", "output"),
+        ("motor_speed", "output"),
+    ]);
+    Component {
+        name: "plant".into(),
+        fmu_file: "FlexibleLinkPiezo.fmu".into(),
+        connectors: connectors(&list),
+        parameters: held_voltage
+            .map(|v| vec![("actuator_voltage".to_string(), Value::Real(v))])
+            .unwrap_or_default(),
+    }
+}
+
+fn link(from: (&str, &str), to: (&str, &str)) -> Connection {
+    Connection {
+        from: (from.0.into(), from.1.into()),
+        to: (to.0.into(), to.1.into()),
+    }
+}
+
+fn three_component_system() -> System {
+    let unit = |name: &str, file: &str, list: &[(&str, &'static str)]| Component {
+        name: name.into(),
+        fmu_file: file.into(),
+        connectors: connectors(list),
+        parameters: Vec::new(),
+    };
+    System {
+        name: "FlexibleLinkSystem".into(),
+        components: vec![
+            unit(
+                "motion",
+                "MotionProfile.fmu",
+                &[("motor_acceleration", "output")],
+            ),
+            plant(None),
+            unit(
+                "controller",
+                "FlexibleLinkController.fmu",
+                &[("strain", "input"), ("actuator_voltage", "output")],
+            ),
+        ],
+        connections: vec![
+            link(
+                ("motion", "motor_acceleration"),
+                ("plant", "motor_acceleration"),
+            ),
+            link(("plant", "strain"), ("controller", "strain")),
+            link(
+                ("controller", "actuator_voltage"),
+                ("plant", "actuator_voltage"),
+            ),
+        ],
+        start_time: 0.0,
+        stop_time: 10.0,
+        step_size: 1e-3,
+    }
+}
+
+fn plant_only_system() -> System {
+    System {
+        name: "FlexibleLinkPlantOnly".into(),
+        components: vec![plant(Some(50.0))],
+        connections: Vec::new(),
+        start_time: 0.0,
+        stop_time: 1.0,
+        step_size: 1e-3,
+    }
+}
+
 #[test]
 fn ssd_has_components_connections_bindings_and_the_step() {
-    let mut system = closed_loop_system(10.0, 1e-3).unwrap();
+    let mut system = three_component_system();
     system.components[1].parameters = vec![
         ("model".into(), Value::Integer(1)),
         ("geometric_stiffening".into(), Value::Boolean(true)),
@@ -68,8 +153,8 @@ fn components_are_checked_against_their_fmus() {
 
 #[test]
 fn archive_holds_the_ssd_and_the_fmus_under_resources() {
-    let system = plant_only_system(50.0, 1.0, 1e-3);
-    let bytes = archive(&system, &[(PLANT_FMU.into(), vec![1, 2, 3])]).unwrap();
+    let system = plant_only_system();
+    let bytes = archive(&system, &[("FlexibleLinkPiezo.fmu".into(), vec![1, 2, 3])]).unwrap();
     let mut z = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
     let mut fmu = Vec::new();
     z.by_name("resources/FlexibleLinkPiezo.fmu")
@@ -88,3 +173,5 @@ fn archive_holds_the_ssd_and_the_fmus_under_resources() {
         "one component, no connections"
     );
 }
+
+mod system_files;
