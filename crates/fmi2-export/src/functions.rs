@@ -2,13 +2,18 @@
 //! (the [`export_fmi2!`](crate::export_fmi2) macro gives them their C names): the life cycle
 //! here, variables in [`crate::access`], FMU states in [`crate::states`].
 //!
-//! Each one runs its body through [`guard`]: a null or foreign component gives fmi2Error, a
-//! call not allowed in the current state gives fmi2Error with a logged message, a refusal or
-//! failure of the body is logged and returned as fmi2Error, and a panic becomes fmi2Fatal
-//! (it never unwinds into the master).
+//! Each one runs its body through [`guard`]: the component is looked up in the process-wide
+//! table of live instances ([`crate::handles`]) before anything is read through it, so a
+//! component fmi2Instantiate never returned (null, any pointer) or one already freed gives
+//! fmi2Error with a message naming the function and the handle, logged through a live
+//! instance of the same FMU or else to standard error ([`crate::stray`]); a call not allowed
+//! in the current state gives fmi2Error with a logged message, a refusal or failure of the
+//! body is logged and returned as fmi2Error, and a panic becomes fmi2Fatal (it never unwinds
+//! into the master).
 //!
-//! Safety contract of every function: the FMI 2.0 standard's (pointers valid for the stated
-//! lengths, components and states obtained from this library); hence no per-function
+//! Safety contract of every function: the FMI 2.0 standard's for the pointers the master
+//! owns (valid for the stated lengths). Components and states need not be valid: they are
+//! checked against the tables and refused when they are not live. Hence no per-function
 //! `# Safety` sections.
 #![allow(clippy::missing_safety_doc)]
 
@@ -30,10 +35,14 @@ pub unsafe fn guard<M: Model>(
     func: Function,
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    let Some(inst) = Instance::<M>::from_component(c) else {
-        return fmi2Status_fmi2Error;
-    };
     let name = func.name();
+    let inst = match Instance::<M>::from_component(c) {
+        Ok(inst) => inst,
+        Err(why) => {
+            Instance::<M>::log_stray(name, c, why);
+            return fmi2Status_fmi2Error;
+        }
+    };
     if !func.allowed().contains(&inst.ctx.phase()) {
         inst.log(
             Category::Error,
@@ -150,7 +159,7 @@ pub unsafe fn instantiate<M: Model>(
         )
     }));
     match made {
-        Ok(Some(inst)) => Box::into_raw(Box::new(inst)).cast(),
+        Ok(Some((inst, fallback))) => inst.register(fallback).unwrap_or(null_mut()),
         _ => null_mut(),
     }
 }
@@ -162,13 +171,16 @@ unsafe fn make<M: Model>(
     resources: fmi2String,
     functions: *const fmi2CallbackFunctions,
     logging_on: bool,
-) -> Option<Instance<M>> {
+) -> Option<(Instance<M>, Logger)> {
     let inst_name = if name.is_null() {
         CString::new("(null)").expect("no NUL")
     } else {
         CStr::from_ptr(name).to_owned()
     };
-    let logger = Logger::new(functions, inst_name, logging_on, M::LOG_CATEGORIES);
+    let logger = Logger::new(functions, inst_name.clone(), logging_on, M::LOG_CATEGORIES);
+    // Errors only (they are always logged): the copy that carries messages about components
+    // that are no live instance.
+    let fallback = Logger::new(functions, inst_name, false, M::LOG_CATEGORIES);
     let inst = Instance::<M>::new(logger);
     let fail = |m: String| {
         inst.log(Category::Error, &format!("fmi2Instantiate: {m}"));
@@ -202,18 +214,23 @@ unsafe fn make<M: Model>(
             c_str_lossy(resources)
         ),
     );
-    Some(inst)
+    Some((inst, fallback))
 }
 
 /// fmi2FreeInstance: frees the instance and the states the master did not free (nothing could
-/// free them after this call).
+/// free them after this call). A component that is no live instance (a second free) is
+/// refused with a message, and nothing is freed.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    if let Some(inst) = Instance::<M>::from_component(c) {
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            inst.log(Category::Calls, "fmi2FreeInstance");
-            Instance::<M>::free(c);
-        }));
-    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        match Instance::<M>::from_component(c) {
+            Ok(inst) => inst.log(Category::Calls, "fmi2FreeInstance"),
+            Err(why) => return Instance::<M>::log_stray("fmi2FreeInstance", c, why),
+        }
+        if let Err(why) = Instance::<M>::free(c) {
+            // Freed by another thread between the two lines: the master's race, no harm done.
+            Instance::<M>::log_stray("fmi2FreeInstance", c, why);
+        }
+    }));
 }
 
 /// fmi2SetupExperiment. The tolerance is not used: models of the glue step exactly or by

@@ -1,25 +1,26 @@
-//! One FMU instance: the glue's [`Context`], the model and the states it allocated. Nothing
-//! here is shared between instances (no statics).
+//! One FMU instance: the glue's [`Context`], the model and the states it allocated, and its
+//! handle in the process-wide table of live instances ([`crate::handles`]). Nothing of an
+//! instance is shared with another but that table.
 
 use std::sync::Arc;
 
 use fmi_sys::fmi2::fmi2Component;
 
+use crate::handles::{self, Kind, Refused, INSTANCES};
 use crate::logger::{Category, Logger};
 use crate::model::{Context, Model};
 use crate::outcome::{refuse, Failure, Outcome};
 use crate::phase::Phase;
 use crate::state::{Registry, Snapshot, StateBox};
+use crate::stray;
 
 /// How far a master's `currentCommunicationPoint` may be from the FMU's time, relative to
 /// max(1, |t|): masters compute t(n+1) in their own arithmetic.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
-/// What an `fmi2Component` points to. `repr(C)` puts the magic first whatever `M` is, so a
-/// pointer to another FMU's instance is told apart too.
-#[repr(C)]
+/// What an `fmi2Component` stands for. The component is a handle of [`INSTANCES`], never the
+/// address of this struct, so nothing is read through a component the glue did not hand out.
 pub struct Instance<M: Model> {
-    magic: u64,
     /// The glue's part: logger, phase, times.
     pub ctx: Context,
     /// The model.
@@ -28,46 +29,83 @@ pub struct Instance<M: Model> {
     pub(crate) states: Arc<Registry>,
 }
 
-/// The handle tag of `M`'s instances: its state magic's first four bytes, then `INST`.
-fn instance_tag<M: Model>() -> u64 {
-    let m = M::STATE_MAGIC;
-    u64::from_be_bytes([m[0], m[1], m[2], m[3], b'I', b'N', b'S', b'T'])
-}
-
 impl<M: Model> Instance<M> {
     /// A freshly instantiated instance.
     pub fn new(logger: Logger) -> Self {
         Instance {
-            magic: instance_tag::<M>(),
             ctx: Context::new(logger),
             model: M::default(),
             states: Arc::default(),
         }
     }
 
-    /// The instance behind `c`, if `c` is one of `M`'s (the magic tells it from a stray
-    /// pointer).
-    ///
-    /// # Safety
-    /// `c` must be null or point to readable memory at least a `u64` long.
-    pub(crate) unsafe fn from_component<'a>(c: fmi2Component) -> Option<&'a mut Self> {
-        let magic = c.cast::<u64>().as_ref()?;
-        if *magic != instance_tag::<M>() {
-            return None;
-        }
-        c.cast::<Self>().as_mut()
+    /// The tag of `M`'s components.
+    pub(crate) fn tag() -> u16 {
+        handles::tag(M::GUID, Kind::Instance)
     }
 
-    /// Frees the instance behind `c` and every state it allocated that is still live.
+    /// Hands the instance to the table of live instances: its component, or None (the
+    /// instance dropped) if the table is full. `fallback` (a copy of the instance's logger)
+    /// carries messages about components that are no live instance ([`crate::stray`]).
+    pub(crate) fn register(self, fallback: Logger) -> Option<fmi2Component> {
+        let p = Box::into_raw(Box::new(self));
+        match INSTANCES.insert(Self::tag(), p.cast()) {
+            Some(h) => {
+                stray::register(h, fallback);
+                Some(h as fmi2Component)
+            }
+            None => {
+                // SAFETY: `p` was never handed out.
+                let inst = unsafe { Box::from_raw(p) };
+                inst.log(
+                    Category::Error,
+                    "fmi2Instantiate: too many live instances in this process",
+                );
+                None
+            }
+        }
+    }
+
+    /// The live instance behind `c`, looked up without reading through `c`.
     ///
     /// # Safety
-    /// `c` must come from [`Instance::from_component`] and not be used afterwards.
-    pub(crate) unsafe fn free(c: fmi2Component) {
-        let p = c.cast::<Self>();
-        // A second free of the same pointer is then ignored, not UB-prone.
-        (*p).magic = 0;
-        StateBox::<M>::free_all(&(*p).states);
-        drop(Box::from_raw(p));
+    /// No other thread uses the same instance meanwhile (the standard's rule for masters).
+    pub(crate) unsafe fn from_component<'a>(c: fmi2Component) -> Result<&'a mut Self, Refused> {
+        let p = INSTANCES.get(Self::tag(), c as usize)?;
+        // SAFETY: a live instance handle of `M`'s tag stands for a `Box<Instance<M>>`.
+        Ok(&mut *p.cast::<Self>())
+    }
+
+    /// Frees the instance behind `c` and every state it allocated that is still live; a
+    /// second free of the same component is refused, not a double free.
+    ///
+    /// # Safety
+    /// `c`'s instance is not in use on another thread.
+    pub(crate) unsafe fn free(c: fmi2Component) -> Result<(), Refused> {
+        let p = INSTANCES.remove(Self::tag(), c as usize)?;
+        stray::unregister(c as usize);
+        // SAFETY: the table gave the object up: nobody else can reach it.
+        let inst = Box::from_raw(p.cast::<Self>());
+        StateBox::<M>::free_all(&inst.states);
+        drop(inst);
+        Ok(())
+    }
+
+    /// Logs `message` about the component `c`, which is no live instance: through the logger
+    /// of a live instance of the same FMU, else to standard error ([`crate::stray`]).
+    pub(crate) fn log_stray(function: &str, c: fmi2Component, why: Refused) {
+        let what = match why {
+            Refused::Freed => "was freed by fmi2FreeInstance",
+            Refused::Foreign => {
+                "is not an instance of this FMU (fmi2Instantiate never returned it)"
+            }
+        };
+        let message = format!(
+            "{function}: component {:#x} {what}; the call is refused",
+            c as usize
+        );
+        let tag = Self::tag();
+        stray::log(M::MODEL_IDENTIFIER, |h| INSTANCES.is_live(tag, h), &message);
     }
 
     /// Logs `message` under `category`.

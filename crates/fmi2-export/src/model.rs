@@ -93,8 +93,8 @@ pub trait Model: Default + 'static {
     const VARIABLES: &'static [Variable];
     /// The description's LogCategories (generated).
     const LOG_CATEGORIES: &'static [&'static str];
-    /// The first 8 bytes of a serialized state. Its first four bytes also tag instance and
-    /// state handles (`XXXXINST`, `XXXXSTAT`), so they should name the FMU.
+    /// The first 8 bytes of a serialized state; they should name the FMU. (Handles are
+    /// tagged from [`Model::GUID`], see [`crate::handles`].)
     const STATE_MAGIC: [u8; 8];
     /// The serialized state's format version: bump it when [`Model::Snapshot`] changes, so
     /// older bytes are refused rather than misread.

@@ -7,16 +7,19 @@
 //! last). Bytes that are not exactly that (truncated, another version or FMU, garbage) are
 //! refused with a message, never misread.
 //!
-//! Handles: each instance has a [`Registry`] of the states it allocated, and each state keeps
-//! its registry (not its instance), so a state can be freed through any instance of the FMU,
-//! and fmi2FreeInstance frees what the master left ("all the allocated memory", FMI 2.0
-//! §2.1.5).
+//! Handles: a state is a handle of the process-wide table of live states
+//! ([`crate::handles::STATES`]), looked up before anything is read. Each instance has a
+//! [`Registry`] of the states it allocated, and each state keeps its registry (not its
+//! instance), so a state can be freed through any instance of the FMU, and fmi2FreeInstance
+//! frees what the master left ("all the allocated memory", FMI 2.0 §2.1.5).
 
 use std::ops::{Deref, DerefMut};
 use std::sync::{Arc, Mutex};
 
+use fmi_sys::fmi2::fmi2FMUstate;
 use serde::{Deserialize, Serialize};
 
+use crate::handles::{self, Kind, Refused, STATES};
 use crate::model::Model;
 use crate::outcome::{refuse, Failure, Outcome};
 use crate::phase::Phase;
@@ -50,7 +53,7 @@ impl<S> DerefMut for Snapshot<S> {
     }
 }
 
-/// The addresses of the live states one instance allocated. Shared with those states, so
+/// The handles of the live states one instance allocated. Shared with those states, so
 /// whichever instance frees a state removes it here.
 #[derive(Debug, Default)]
 pub struct Registry {
@@ -64,67 +67,90 @@ impl Registry {
     }
 }
 
-/// What an `fmi2FMUstate` points to; the magic tells a state from any other pointer.
-#[repr(C)]
+/// What an `fmi2FMUstate` stands for (the handle is not its address).
 pub struct StateBox<M: Model> {
-    magic: u64,
     /// The state.
     pub snapshot: Snapshot<M::Snapshot>,
     registry: Arc<Registry>,
 }
 
-/// The handle tag of `M`'s states: its magic's first four bytes, then `STAT`.
-pub(crate) fn state_tag<M: Model>() -> u64 {
-    let m = M::STATE_MAGIC;
-    u64::from_be_bytes([m[0], m[1], m[2], m[3], b'S', b'T', b'A', b'T'])
-}
-
 impl<M: Model> StateBox<M> {
-    /// A new state registered with `registry`, as the pointer handed to the master.
-    pub(crate) fn allocate(snapshot: Snapshot<M::Snapshot>, registry: &Arc<Registry>) -> *mut Self {
-        let b = Box::new(StateBox::<M> {
-            magic: state_tag::<M>(),
-            snapshot,
-            registry: Arc::clone(registry),
-        });
-        let p = Box::into_raw(b);
-        registry.lock().push(p as usize);
-        p
+    /// The tag of `M`'s states.
+    pub(crate) fn tag() -> u16 {
+        handles::tag(M::GUID, Kind::State)
     }
 
-    /// The state behind `p`, refusing null and foreign pointers.
-    ///
-    /// # Safety
-    /// `p` must be null or point to readable memory of a `StateBox<M>`'s size.
-    pub(crate) unsafe fn from_handle<'a>(p: *mut std::ffi::c_void) -> Outcome<&'a mut Self> {
-        match p.cast::<Self>().as_mut() {
-            Some(b) if b.magic == state_tag::<M>() => Ok(b),
-            Some(_) => refuse("FMUstate is not a state of this FMU"),
-            None => refuse("FMUstate is NULL"),
+    /// A new state registered with `registry`, as the handle handed to the master.
+    pub(crate) fn allocate(
+        snapshot: Snapshot<M::Snapshot>,
+        registry: &Arc<Registry>,
+    ) -> Outcome<fmi2FMUstate> {
+        let b = Box::into_raw(Box::new(StateBox::<M> {
+            snapshot,
+            registry: Arc::clone(registry),
+        }));
+        let Some(h) = STATES.insert(Self::tag(), b.cast()) else {
+            // SAFETY: `b` was never handed out.
+            drop(unsafe { Box::from_raw(b) });
+            return refuse("too many live FMU states in this process: free some first");
+        };
+        registry.lock().push(h);
+        Ok(h as fmi2FMUstate)
+    }
+
+    /// Why `h` is refused as a state, as a message naming it.
+    fn refusal<T>(h: fmi2FMUstate, why: Refused) -> Outcome<T> {
+        match (h.is_null(), why) {
+            (true, _) => refuse("FMUstate is NULL"),
+            (false, Refused::Freed) => refuse(format!(
+                "FMUstate {:#x} was freed (by fmi2FreeFMUstate or fmi2FreeInstance)",
+                h as usize
+            )),
+            (false, Refused::Foreign) => refuse(format!(
+                "FMUstate {:#x} is not a state of this FMU (never handed out by it)",
+                h as usize
+            )),
         }
     }
 
-    /// Frees the state at `p` (from [`StateBox::from_handle`]), unregistering it.
-    ///
-    /// # Safety
-    /// `p` must be a live state of `M`, not used afterwards.
-    pub(crate) unsafe fn free(p: *mut Self) {
-        let registry = Arc::clone(&(*p).registry);
-        registry.lock().retain(|&s| s != p as usize);
-        (*p).magic = 0;
-        drop(Box::from_raw(p));
+    /// Runs `f` on the live state `h`, which no other thread frees meanwhile; refuses any
+    /// other value, reading nothing through it.
+    pub(crate) fn with<R>(h: fmi2FMUstate, f: impl FnOnce(&mut Self) -> R) -> Outcome<R> {
+        // SAFETY: a live state handle of `M`'s tag stands for a `Box<StateBox<M>>`, and the
+        // table's lock keeps it alive and unshared for the call.
+        STATES
+            .with(Self::tag(), h as usize, |p| {
+                f(unsafe { &mut *p.cast::<Self>() })
+            })
+            .or_else(|why| Self::refusal(h, why))
     }
 
-    /// Frees every state still registered in `registry` (fmi2FreeInstance).
-    ///
-    /// # Safety
-    /// The registry's states must be `M`'s and not used afterwards.
-    pub(crate) unsafe fn free_all(registry: &Registry) {
+    /// Whether `p` carries the tag of `M`'s state handles (live or not): such a value is a
+    /// handle, never an address, and nothing may be read through it.
+    pub(crate) fn is_handle(p: usize) -> Option<bool> {
+        handles::Table::has_tag(Self::tag(), p).then(|| STATES.is_live(Self::tag(), p))
+    }
+
+    /// Frees the live state `h`, unregistering it from the registry it was allocated in.
+    pub(crate) fn free(h: fmi2FMUstate) -> Outcome {
+        let p = STATES
+            .remove(Self::tag(), h as usize)
+            .or_else(|why| Self::refusal(h, why))?;
+        // SAFETY: the table gave the object up: nobody else can reach it.
+        let b = unsafe { Box::from_raw(p.cast::<Self>()) };
+        b.registry.lock().retain(|&s| s != h as usize);
+        Ok(())
+    }
+
+    /// Frees every state still registered in `registry` (fmi2FreeInstance); those freed
+    /// meanwhile through another instance are skipped.
+    pub(crate) fn free_all(registry: &Registry) {
         let live = std::mem::take(&mut *registry.lock());
-        for p in live {
-            let p = p as *mut Self;
-            (*p).magic = 0;
-            drop(Box::from_raw(p));
+        for h in live {
+            if let Ok(p) = STATES.remove(Self::tag(), h) {
+                // SAFETY: as in `free`.
+                drop(unsafe { Box::from_raw(p.cast::<Self>()) });
+            }
         }
     }
 }

@@ -1,4 +1,8 @@
 //! The FMU state functions (fmi2GetFMUstate … fmi2DeSerializeFMUstate) over [`crate::state`].
+//!
+//! A state argument is looked up in the table of live states before anything is read
+//! (`StateBox::with`); an `fmi2FMUstate*` argument is first checked not to be a state
+//! handle itself (a master passing the state where a pointer to it belongs), then read.
 #![allow(clippy::missing_safety_doc)]
 
 use std::ptr::null_mut;
@@ -12,19 +16,37 @@ use crate::outcome::{refuse, Outcome};
 use crate::phase::Function;
 use crate::state::{self, Snapshot, StateBox};
 
+/// The master's `fmi2FMUstate` at `p`, refusing null and a `p` that is one of the FMU's state
+/// handles: that is the state passed where a pointer to it belongs, and reading through it
+/// would read an address that is none.
+///
+/// # Safety
+/// Unless refused, `p` must point to an `fmi2FMUstate` the master owns (the standard's rule).
+unsafe fn state_slot<'a, M: Model>(p: *mut fmi2FMUstate) -> Outcome<&'a mut fmi2FMUstate> {
+    match StateBox::<M>::is_handle(p as usize) {
+        Some(live) => refuse(format!(
+            "FMUstate* = {:#x} is {} state handle, not a pointer to one: the master passed \
+             the state where a pointer to it belongs (the state is left as it was)",
+            p as usize,
+            if live { "a live" } else { "a freed" }
+        )),
+        None => out(p, "FMUstate"),
+    }
+}
+
 /// Puts `snapshot` in `*slot`: into the state it already holds, or a new one if it is null
 /// (registered with `inst`, which frees it at fmi2FreeInstance unless the master does first).
-unsafe fn store<M: Model>(
+fn store<M: Model>(
     inst: &mut Instance<M>,
     slot: &mut fmi2FMUstate,
     snapshot: Snapshot<M::Snapshot>,
 ) -> Outcome {
     if slot.is_null() {
-        *slot = StateBox::<M>::allocate(snapshot, &inst.states).cast();
+        *slot = StateBox::<M>::allocate(snapshot, &inst.states)?;
+        Ok(())
     } else {
-        StateBox::<M>::from_handle(*slot)?.snapshot = snapshot;
+        StateBox::<M>::with(*slot, |b| b.snapshot = snapshot)
     }
-    Ok(())
 }
 
 /// fmi2GetFMUstate.
@@ -33,7 +55,7 @@ pub unsafe fn get_fmu_state<M: Model>(
     fmu_state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     guard::<M>(c, Function::GetFMUstate, |inst| {
-        let slot = out(fmu_state, "FMUstate")?;
+        let slot = state_slot::<M>(fmu_state)?;
         let snapshot = inst.capture()?;
         store(inst, slot, snapshot)
     })
@@ -42,23 +64,23 @@ pub unsafe fn get_fmu_state<M: Model>(
 /// fmi2SetFMUstate.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, fmu_state: fmi2FMUstate) -> fmi2Status {
     guard::<M>(c, Function::SetFMUstate, |inst| {
-        let snapshot = StateBox::<M>::from_handle(fmu_state)?.snapshot.clone();
+        let snapshot = StateBox::<M>::with(fmu_state, |b| b.snapshot.clone())?;
         inst.restore(&snapshot)
     })
 }
 
-/// fmi2FreeFMUstate: also a state another instance of the FMU allocated.
+/// fmi2FreeFMUstate: also a state another instance of the FMU allocated; a state already
+/// freed is refused (a double free is the master's error, and nothing is freed twice).
 pub unsafe fn free_fmu_state<M: Model>(
     c: fmi2Component,
     fmu_state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     guard::<M>(c, Function::FreeFMUstate, |_| {
-        let slot = out(fmu_state, "FMUstate")?;
+        let slot = state_slot::<M>(fmu_state)?;
         if slot.is_null() {
             return Ok(());
         }
-        let b: *mut StateBox<M> = StateBox::<M>::from_handle(*slot)?;
-        StateBox::free(b);
+        StateBox::<M>::free(*slot)?;
         *slot = null_mut();
         Ok(())
     })
@@ -72,7 +94,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 ) -> fmi2Status {
     guard::<M>(c, Function::SerializedFMUstateSize, |_| {
         let size = out(size, "size")?;
-        *size = state::serialize::<M>(&StateBox::<M>::from_handle(fmu_state)?.snapshot).len();
+        *size = StateBox::<M>::with(fmu_state, |b| state::serialize::<M>(&b.snapshot))?.len();
         Ok(())
     })
 }
@@ -85,7 +107,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     size: usize,
 ) -> fmi2Status {
     guard::<M>(c, Function::SerializeFMUstate, |_| {
-        let bytes = state::serialize::<M>(&StateBox::<M>::from_handle(fmu_state)?.snapshot);
+        let bytes = StateBox::<M>::with(fmu_state, |b| state::serialize::<M>(&b.snapshot))?;
         if size < bytes.len() {
             return refuse(format!(
                 "buffer of {size} bytes is too small for the state's {} bytes",
@@ -107,7 +129,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     guard::<M>(c, Function::DeSerializeFMUstate, |inst| {
         let bytes = slice(serialized_state.cast::<u8>(), size, "serializedState")?;
-        let slot = out(fmu_state, "FMUstate")?;
+        let slot = state_slot::<M>(fmu_state)?;
         let snapshot = state::deserialize::<M>(bytes)?;
         store(inst, slot, snapshot)
     })

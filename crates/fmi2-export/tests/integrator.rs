@@ -517,7 +517,10 @@ fn foreign_handles_and_strings_are_refused() {
     assert_eq!(unsafe { fmi2SetFMUstate(f.0, foreign) }, ERROR);
     assert_eq!(
         last_message(),
-        "fmi2SetFMUstate: FMUstate is not a state of this FMU"
+        format!(
+            "fmi2SetFMUstate: FMUstate {:#x} is not a state of this FMU (never handed out by it)",
+            foreign as usize
+        )
     );
     let mut s: fmi2String = null();
     assert_eq!(unsafe { fmi2GetString(f.0, &vr::U, 1, &mut s) }, ERROR);
