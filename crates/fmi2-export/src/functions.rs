@@ -218,9 +218,12 @@ unsafe fn make<M: Model>(
 }
 
 /// fmi2FreeInstance: frees the instance and the states the master did not free (nothing could
-/// free them after this call). A component that is no live instance (a second free) is
-/// refused with a message, and nothing is freed.
+/// free them after this call). A null component is ignored (FMI 2.0 §2.1.5); any other that
+/// is no live instance (a second free) is refused with a message, and nothing is freed.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
     let _ = catch_unwind(AssertUnwindSafe(|| {
         match Instance::<M>::from_component(c) {
             Ok(inst) => inst.log(Category::Calls, "fmi2FreeInstance"),

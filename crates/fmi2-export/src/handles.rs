@@ -47,12 +47,18 @@ pub enum Kind {
 
 /// The 16-bit tag of `kind`'s handles of the FMU with `guid`: a hash of both, top bit set so
 /// that a handle is never mistaken for a small number or a user-space address.
-pub fn tag(guid: &str, kind: Kind) -> u16 {
+/// A `const fn`, so that callers compute it at compile time (`const { tag(…) }`): hashing the
+/// GUID on every call would cost more than the lookup it serves.
+pub const fn tag(guid: &str, kind: Kind) -> u16 {
     // FNV-1a: stable across builds, so the tag of a build's handles depends on its GUID only.
+    let bytes = guid.as_bytes();
     let mut h: u32 = 0x811c_9dc5;
-    for b in guid.bytes().chain([kind as u8]) {
-        h = (h ^ u32::from(b)).wrapping_mul(0x0100_0193);
+    let mut i = 0;
+    while i < bytes.len() {
+        h = (h ^ bytes[i] as u32).wrapping_mul(0x0100_0193);
+        i += 1;
     }
+    h = (h ^ kind as u32).wrapping_mul(0x0100_0193);
     ((h ^ (h >> 16)) as u16) | 0x8000
 }
 

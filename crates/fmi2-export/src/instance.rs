@@ -41,7 +41,8 @@ impl<M: Model> Instance<M> {
 
     /// The tag of `M`'s components.
     pub(crate) fn tag() -> u16 {
-        handles::tag(M::GUID, Kind::Instance)
+        // Computed at compile time: this is on every call's path.
+        const { handles::tag(M::GUID, Kind::Instance) }
     }
 
     /// Hands the instance to the table of live instances: its component, or None (the
@@ -95,15 +96,14 @@ impl<M: Model> Instance<M> {
     /// of a live instance of the same FMU, else to standard error ([`crate::stray`]).
     pub(crate) fn log_stray(function: &str, c: fmi2Component, why: Refused) {
         let what = match why {
-            Refused::Freed => "was freed by fmi2FreeInstance",
-            Refused::Foreign => {
-                "is not an instance of this FMU (fmi2Instantiate never returned it)"
-            }
+            _ if c.is_null() => "is NULL".to_string(),
+            Refused::Freed => format!("{:#x} was freed by fmi2FreeInstance", c as usize),
+            Refused::Foreign => format!(
+                "{:#x} is not an instance of this FMU (fmi2Instantiate never returned it)",
+                c as usize
+            ),
         };
-        let message = format!(
-            "{function}: component {:#x} {what}; the call is refused",
-            c as usize
-        );
+        let message = format!("{function}: component {what}; the call is refused");
         let tag = Self::tag();
         stray::log(M::MODEL_IDENTIFIER, |h| INSTANCES.is_live(tag, h), &message);
     }

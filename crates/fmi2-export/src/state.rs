@@ -77,7 +77,8 @@ pub struct StateBox<M: Model> {
 impl<M: Model> StateBox<M> {
     /// The tag of `M`'s states.
     pub(crate) fn tag() -> u16 {
-        handles::tag(M::GUID, Kind::State)
+        // Computed at compile time: this is on every call's path.
+        const { handles::tag(M::GUID, Kind::State) }
     }
 
     /// A new state registered with `registry`, as the handle handed to the master.

@@ -480,3 +480,20 @@ fn instances_and_states_on_eight_threads_do_not_mix() {
     }
     assert_eq!(take_log(), []);
 }
+
+#[test]
+fn a_null_component_is_refused_and_free_instance_of_null_is_ignored() {
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let c = instance("live");
+    take_log();
+    unsafe {
+        expect_refusal(
+            fmi2DoStep(null_mut(), 0.0, 1.0, 1),
+            "live",
+            "fmi2DoStep: component is NULL; the call is refused",
+        );
+        fmi2FreeInstance(null_mut());
+        assert_eq!(take_log(), []);
+        fmi2FreeInstance(c);
+    }
+}
