@@ -5,8 +5,9 @@
 /// each delegating to the generic function of this crate, and each checked at compile time
 /// against `fmi-sys`'s `fmi2…TYPE` typedef (the `const _` lines). Invoke it once per FMU crate.
 ///
-/// Safety contract of every function: the FMI 2.0 standard's (pointers valid for the stated
-/// lengths, components and states obtained from this library).
+/// Safety contract of every function: the FMI 2.0 standard's for the pointers the master owns
+/// (valid for the stated lengths). Components and states need not be valid: they are looked up
+/// in the glue's tables of live handles ([`handles`](crate::handles)) and refused otherwise.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
