@@ -1,41 +1,22 @@
-//! The plant's one field table: which part of the model each value reference of
+//! The plant's field table: which part of the model each value reference of
 //! `modelDescription.xml` reads or writes. Names, types, causality, variability and bounds are
 //! the description's (the generated [`VARIABLES`](crate::VARIABLES)); this table adds only
-//! where a value lives, so nothing of the description is typed twice.
+//! where a value lives, in the glue's one form ([`fmi2_export::Field`]), so nothing of the
+//! description is typed twice and the glue gets and sets every variable through it.
+
+use fmi2_export::Field;
 
 use crate::model::{GaugeElement, Inputs, Outputs, Parameters, Preset};
+use crate::plant::Plant;
 use crate::vr;
 
-/// Where a variable's value lives.
-pub enum Field {
-    /// A Real parameter.
-    Real(fn(&mut Parameters) -> &mut f64),
-    /// A Real input: its value and the rate fmi2SetRealInputDerivatives sets.
-    Input {
-        /// The input's value at the FMU's time.
-        value: fn(&mut Inputs) -> &mut f64,
-        /// Its first derivative over the next step.
-        rate: fn(&mut Inputs) -> &mut f64,
-    },
-    /// A Real output of the built model.
-    Output(fn(&Outputs) -> f64),
-    /// `natural_frequency[k]`, k = 1..=5, of the built model at its initial hub speed.
-    NaturalFrequency(usize),
-    /// An Integer parameter: read, and written or refused with the reason.
-    Integer {
-        /// The parameter's value.
-        get: fn(&Parameters) -> i32,
-        /// Takes a value within the declared range, or says why the model cannot.
-        set: fn(&mut Parameters, i32) -> Result<(), &'static str>,
-    },
-    /// A Boolean parameter.
-    Boolean(fn(&mut Parameters) -> &mut bool),
-}
+/// The field of one of the plant's variables.
+pub type PlantField = Field<Parameters, Inputs, Outputs, Plant>;
 
-use Field::{Boolean, Input, Integer, NaturalFrequency, Output, Real};
+use Field::{Boolean, Calculated, Choice, Input, Output, Real};
 
 /// Every variable of the description, by value reference.
-pub const FIELDS: &[(u32, Field)] = &[
+pub const FIELDS: &[(u32, PlantField)] = &[
     (vr::LINK_LENGTH, Real(|p| &mut p.link.length)),
     (
         vr::LINK_YOUNGS_MODULUS,
@@ -76,14 +57,14 @@ pub const FIELDS: &[(u32, Field)] = &[
         vr::MOTOR_ACCELERATION,
         Input {
             value: |i| &mut i.motor_acceleration,
-            rate: |i| &mut i.motor_acceleration_rate,
+            rate: Some(|i| &mut i.motor_acceleration_rate),
         },
     ),
     (
         vr::ACTUATOR_VOLTAGE,
         Input {
             value: |i| &mut i.actuator_voltage,
-            rate: |i| &mut i.actuator_voltage_rate,
+            rate: Some(|i| &mut i.actuator_voltage_rate),
         },
     ),
     (vr::STRAIN, Output(|y| y.strain)),
@@ -91,14 +72,29 @@ pub const FIELDS: &[(u32, Field)] = &[
     (vr::MOTOR_ANGLE, Output(|y| y.motor_angle)),
     (vr::MOTOR_SPEED, Output(|y| y.motor_speed)),
     (vr::ACTUATOR_MOMENT, Output(|y| y.actuator_moment)),
-    (vr::NATURAL_FREQUENCY_1, NaturalFrequency(1)),
-    (vr::NATURAL_FREQUENCY_2, NaturalFrequency(2)),
-    (vr::NATURAL_FREQUENCY_3, NaturalFrequency(3)),
-    (vr::NATURAL_FREQUENCY_4, NaturalFrequency(4)),
-    (vr::NATURAL_FREQUENCY_5, NaturalFrequency(5)),
+    (
+        vr::NATURAL_FREQUENCY_1,
+        Calculated(|m, ctx| m.natural_frequency(ctx, 1)),
+    ),
+    (
+        vr::NATURAL_FREQUENCY_2,
+        Calculated(|m, ctx| m.natural_frequency(ctx, 2)),
+    ),
+    (
+        vr::NATURAL_FREQUENCY_3,
+        Calculated(|m, ctx| m.natural_frequency(ctx, 3)),
+    ),
+    (
+        vr::NATURAL_FREQUENCY_4,
+        Calculated(|m, ctx| m.natural_frequency(ctx, 4)),
+    ),
+    (
+        vr::NATURAL_FREQUENCY_5,
+        Calculated(|m, ctx| m.natural_frequency(ctx, 5)),
+    ),
     (
         vr::MODEL,
-        Integer {
+        Choice {
             get: |p| match p.preset {
                 Preset::ModelI => 1,
                 Preset::ModelII => 2,
@@ -115,7 +111,7 @@ pub const FIELDS: &[(u32, Field)] = &[
     ),
     (
         vr::MESH_REFINEMENT,
-        Integer {
+        Choice {
             get: |p| p.mesh_refinement as i32,
             set: |p, x| {
                 p.mesh_refinement = usize::try_from(x)
@@ -132,7 +128,7 @@ pub const FIELDS: &[(u32, Field)] = &[
     ),
     (
         vr::GAUGE_ELEMENT,
-        Integer {
+        Choice {
             get: |p| match p.gauge_element {
                 GaugeElement::Outboard => 1,
                 GaugeElement::Inboard => 2,
@@ -155,32 +151,12 @@ pub const FIELDS: &[(u32, Field)] = &[
     ),
 ];
 
-/// The field of value reference `vr`, if the plant has one.
-pub fn field(vr: u32) -> Option<&'static Field> {
-    FIELDS.iter().find(|(r, _)| *r == vr).map(|(_, f)| f)
-}
-
 #[cfg(test)]
 mod tests {
-    use super::*;
-    use crate::{Causality, Type, VARIABLES};
-
-    /// Each field's kind agrees with the description's type and causality, and the table has
-    /// one field per variable (so the description and the model cannot drift apart silently).
+    /// One field per variable of the description, each of its variable's type and causality,
+    /// and the plant's defaults equal to the description's start values.
     #[test]
-    fn the_table_covers_the_description_once() {
-        assert_eq!(FIELDS.len(), VARIABLES.len());
-        for v in VARIABLES {
-            let f = field(v.vr).unwrap_or_else(|| panic!("{} has no field", v.name));
-            let (ty, causality) = match f {
-                Real(_) => (Type::Real, Causality::Parameter),
-                Input { .. } => (Type::Real, Causality::Input),
-                Output(_) => (Type::Real, Causality::Output),
-                NaturalFrequency(_) => (Type::Real, Causality::CalculatedParameter),
-                Integer { .. } => (Type::Integer, Causality::Parameter),
-                Boolean(_) => (Type::Boolean, Causality::Parameter),
-            };
-            assert_eq!((v.ty, v.causality), (ty, causality), "{}", v.name);
-        }
+    fn the_table_serves_the_description() {
+        fmi2_export::table_check::<crate::Plant>().unwrap();
     }
 }

@@ -15,7 +15,7 @@ pub use flexible_link_model as model;
 pub mod fields;
 pub mod plant;
 
-pub use fmi2_export::{Causality, Start, Type, Variability, Variable};
+pub use fmi2_export::{Causality, Description, Start, Type, Variability, Variable};
 pub use plant::{Plant, PlantSnapshot};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));

@@ -1,14 +1,17 @@
-//! The plant as a [`Model`] of the generic glue: variables to and from [`Parameters`] and
-//! [`Inputs`] through the [field table](crate::fields), outputs and natural frequencies of the
-//! built [`FlexibleLink`], its step and its part of an FMU state. It adds no physics.
+//! The plant as a [`Model`] of the generic glue: its [`Parameters`] and [`Inputs`], which the
+//! glue gets and sets through the [field table](crate::fields), outputs and natural
+//! frequencies of the built [`FlexibleLink`], its step and its part of an FMU state. It adds
+//! no physics.
 
 use fmi2_export::{
-    refuse, unhandled, Category, Context, Failure, Model, Outcome, Phase, Snapshot, Variable,
+    refuse, Category, Context, Description, Failure, Field, Fields, Model, Outcome, Phase, Snapshot,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::fields::{field, Field, FIELDS};
-use crate::model::{FlexibleLink, Inputs, LinkState, Parameters, StepError, SOFTENING_MARGIN};
+use crate::fields::FIELDS;
+use crate::model::{
+    FlexibleLink, Inputs, LinkState, Outputs, Parameters, StepError, SOFTENING_MARGIN,
+};
 
 /// The plant FMU's model.
 #[derive(Default)]
@@ -55,7 +58,7 @@ impl Plant {
     }
 
     /// natural_frequency[k] for k = 1..=5 (0 for a mode that does not exist or diverged).
-    fn natural_frequency(&mut self, ctx: &Context, k: usize) -> Outcome<f64> {
+    pub(crate) fn natural_frequency(&mut self, ctx: &Context, k: usize) -> Outcome<f64> {
         if self.frequencies.is_none() {
             let f = self.link(ctx)?.initial_natural_frequencies();
             self.frequencies = Some(f);
@@ -67,8 +70,8 @@ impl Plant {
     /// Takes new parameter values: before initialisation ends they are stored (and checked at
     /// fmi2ExitInitializationMode); afterwards the model retunes, refusing what it cannot
     /// honour.
-    fn commit_params(&mut self, ctx: &Context, params: Parameters, changed: bool) -> Outcome {
-        if !changed || params == self.params {
+    fn commit_params(&mut self, ctx: &Context, params: Parameters) -> Outcome {
+        if params == self.params {
             return Ok(());
         }
         match ctx.phase() {
@@ -92,103 +95,44 @@ impl Plant {
 }
 
 impl Model for Plant {
-    const GUID: &'static str = crate::GUID;
-    const MODEL_IDENTIFIER: &'static str = crate::MODEL_IDENTIFIER;
-    const VARIABLES: &'static [Variable] = crate::VARIABLES;
-    const LOG_CATEGORIES: &'static [&'static str] = crate::LOG_CATEGORIES;
+    const DESCRIPTION: Description = crate::DESCRIPTION;
     const STATE_MAGIC: [u8; 8] = crate::STATE_MAGIC;
     const STATE_FORMAT_VERSION: u32 = crate::STATE_FORMAT_VERSION;
+    const FIELDS: Fields<Self> = FIELDS;
+    type Parameters = Parameters;
+    type Inputs = Inputs;
+    type Outputs = Outputs;
     type Snapshot = PlantSnapshot;
 
-    fn get_real(&mut self, ctx: &Context, v: &'static Variable) -> Outcome<f64> {
-        match field(v.vr) {
-            Some(Field::NaturalFrequency(k)) => self.natural_frequency(ctx, *k),
-            Some(Field::Output(output)) => {
-                let voltage = self.inputs.actuator_voltage;
-                Ok(output(&self.link(ctx)?.outputs(voltage)))
-            }
-            Some(Field::Input { value, .. }) => Ok(*value(&mut self.inputs)),
-            Some(Field::Real(param)) => Ok(*param(&mut self.params)),
-            _ => unhandled(v),
-        }
+    fn parameters(&mut self) -> &mut Parameters {
+        &mut self.params
     }
 
-    fn get_integer(&mut self, _: &Context, v: &'static Variable) -> Outcome<i32> {
-        match field(v.vr) {
-            Some(Field::Integer { get, .. }) => Ok(get(&self.params)),
-            _ => unhandled(v),
-        }
+    fn inputs(&mut self) -> &mut Inputs {
+        &mut self.inputs
     }
 
-    fn get_boolean(&mut self, _: &Context, v: &'static Variable) -> Outcome<bool> {
-        match field(v.vr) {
-            Some(Field::Boolean(param)) => Ok(*param(&mut self.params)),
-            _ => unhandled(v),
-        }
+    /// The outputs of the model for the current parameters, built now if need be.
+    fn outputs(&mut self, ctx: &Context) -> Outcome<Outputs> {
+        let voltage = self.inputs.actuator_voltage;
+        Ok(self.link(ctx)?.outputs(voltage))
     }
 
-    fn set_reals(&mut self, ctx: &Context, values: &[(&'static Variable, f64)]) -> Outcome {
-        let mut params = self.params.clone();
-        let mut inputs = self.inputs;
-        let mut changed = false;
-        for &(v, x) in values {
-            match field(v.vr) {
-                Some(Field::Input { value, rate }) => {
-                    // A newly set input value starts a new Taylor series: its old rate no
-                    // longer applies.
-                    *value(&mut inputs) = x;
-                    *rate(&mut inputs) = 0.0;
-                }
-                Some(Field::Real(param)) => {
-                    *param(&mut params) = x;
-                    changed = true;
-                }
-                _ => return unhandled(v),
-            }
-        }
-        self.commit_params(ctx, params, changed)?;
-        self.inputs = inputs;
-        Ok(())
-    }
-
-    fn set_integers(&mut self, ctx: &Context, values: &[(&'static Variable, i32)]) -> Outcome {
-        let mut params = self.params.clone();
-        for &(v, x) in values {
-            match field(v.vr) {
-                Some(Field::Integer { set, .. }) => set(&mut params, x)
-                    .or_else(|why| refuse(format!("{} = {x}: {why}", v.describe())))?,
-                _ => return unhandled(v),
-            }
-        }
-        self.commit_params(ctx, params, !values.is_empty())
-    }
-
-    fn set_booleans(&mut self, ctx: &Context, values: &[(&'static Variable, bool)]) -> Outcome {
-        let mut params = self.params.clone();
-        for &(v, x) in values {
-            match field(v.vr) {
-                Some(Field::Boolean(param)) => *param(&mut params) = x,
-                _ => return unhandled(v),
-            }
-        }
-        self.commit_params(ctx, params, !values.is_empty())
-    }
-
-    /// First derivatives of the Real inputs, used over the next step; a later fmi2SetReal of
-    /// the same input resets its derivative to zero.
-    fn set_input_derivatives(
+    /// New parameters first (refused as a whole if the model cannot honour them), then the
+    /// inputs and their rates (fmi2SetRealInputDerivatives sets the rates through here too;
+    /// a later fmi2SetReal of the same input resets its rate to zero).
+    fn take(
         &mut self,
-        _: &Context,
-        values: &[(&'static Variable, f64)],
+        ctx: &Context,
+        params: Option<Parameters>,
+        inputs: Option<Inputs>,
     ) -> Outcome {
-        let mut inputs = self.inputs;
-        for &(v, x) in values {
-            match field(v.vr) {
-                Some(Field::Input { rate, .. }) => *rate(&mut inputs) = x,
-                _ => return unhandled(v),
-            }
+        if let Some(params) = params {
+            self.commit_params(ctx, params)?;
         }
-        self.inputs = inputs;
+        if let Some(inputs) = inputs {
+            self.inputs = inputs;
+        }
         Ok(())
     }
 
@@ -233,7 +177,11 @@ impl Model for Plant {
         // The inputs are a first-order Taylor series valid until the master sets them again.
         let mut start = inputs;
         for (_, f) in FIELDS {
-            if let Field::Input { value, rate } = f {
+            if let Field::Input {
+                value,
+                rate: Some(rate),
+            } = f
+            {
                 *value(&mut self.inputs) += *rate(&mut start) * h;
             }
         }
@@ -278,7 +226,9 @@ impl Model for Plant {
                 Field::Real(param) => reals.push(*param(&mut params)),
                 Field::Input { value, rate } => {
                     reals.push(*value(&mut inputs));
-                    reals.push(*rate(&mut inputs));
+                    if let Some(rate) = rate {
+                        reals.push(*rate(&mut inputs));
+                    }
                 }
                 _ => {}
             }

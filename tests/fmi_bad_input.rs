@@ -251,11 +251,15 @@ fn invalid_parameters_fail_initialisation_naming_variable_and_value() {
         unsafe { fmi2ExitInitializationMode(f.c) },
         &["fmi2ExitInitializationMode", "link_area_moment = -1"],
     );
-    // The instance is now in the error state until reset.
-    f.expect_error(f.step(0.0, 1e-3), &["Error"]);
-    unsafe { assert_eq!(fmi2Reset(f.c), OK) };
-    f.init();
-    assert_eq!(f.get_real(vr::LINK_AREA_MOMENT), 2.75e-12);
+    // Refused, not failed: the instance is still in initialization mode, where the value can
+    // be corrected and initialisation ended.
+    f.expect_error(
+        f.step(0.0, 1e-3),
+        &["not allowed in state InitializationMode"],
+    );
+    assert_eq!(f.set_real(vr::LINK_AREA_MOMENT, 2.75e-12), OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
+    assert_eq!(f.step(0.0, 1e-3), OK);
 }
 
 #[test]

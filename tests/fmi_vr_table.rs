@@ -109,9 +109,9 @@ fn mesh_refinement_bounds_match_the_library() {
         .iter()
         .find(|v| v.name == "mesh_refinement")
         .expect("mesh_refinement is declared");
-    assert_eq!(v.min, Some(1));
+    assert_eq!(v.min, Some(1.0));
     assert_eq!(
         v.max,
-        Some(flexible_link_piezo::model::params::MAX_MESH_REFINEMENT as i32)
+        Some(flexible_link_piezo::model::params::MAX_MESH_REFINEMENT as f64)
     );
 }

@@ -1,12 +1,11 @@
-//! Turns `modelDescription.xml`, the one description of the FlexibleLinkController FMU's interface, into
-//! `$OUT_DIR/model_description.rs` (the GUID, the value-reference constants and the variable
-//! table) through the project's one description reader, `crates/fmi2-description`. The code names
-//! variables only through these, so the XML and the code cannot drift apart; the build fails
-//! with the reason when the description is one the glue cannot serve, and, when the guid is
-//! not the hash of the content, with the value to write there.
-//! It also checks that the description's model identifier is FlexibleLinkController, the name `cargo fmu`
-//! packs this crate under.
+//! Turns `modelDescription.xml`, the one description of this FMU's interface, into
+//! `$OUT_DIR/model_description.rs` (the GUID, the value-reference constants, the variable
+//! table and the `DESCRIPTION` the glue takes) through the project's one description reader,
+//! `crates/fmi2-description`. The build fails with the reason when the description is one the
+//! glue cannot serve, when the guid is not the hash of the content (naming the value to write)
+//! and when its model identifier is not `[package.metadata.fmu] model-identifier` of
+//! Cargo.toml. Every FMU crate's build script is this same call.
 
 fn main() {
-    fmi2_description::write_model_description(Some("FlexibleLinkController"));
+    fmi2_description::write_model_description();
 }

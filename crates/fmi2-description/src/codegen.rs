@@ -3,10 +3,12 @@
 //! [`check_for_export`] refuses a description the FMI glue cannot serve (with the reason), and
 //! [`generate`] writes, for `include!` in the FMU's crate:
 //! `GUID`, `MODEL_IDENTIFIER`, `LOG_CATEGORIES`, a module `vr` with one constant per variable
-//! (`natural_frequency[3]` → `vr::NATURAL_FREQUENCY_3`) and `VARIABLES`, one `Variable` per
-//! ScalarVariable in document order. The generated code names the types `Variable`, `Type`,
-//! `Causality`, `Variability` and `Start` unqualified: the including module brings them into
-//! scope (the FMI glue's variable types).
+//! (`natural_frequency[3]` → `vr::NATURAL_FREQUENCY_3`), `VARIABLES`, one `Variable` per
+//! ScalarVariable in document order with its type, causality, variability, start value and
+//! Real or Integer min/max, and `DESCRIPTION`, all of it in the one value the glue's `Model`
+//! takes (`const DESCRIPTION: Description = description::DESCRIPTION;`). The generated code
+//! names the types `Description`, `Variable`, `Type`, `Causality`, `Variability` and `Start`
+//! unqualified: the including module brings them into scope (the FMI glue's variable types).
 
 use std::collections::HashSet;
 use std::fmt::Write as _;
@@ -16,7 +18,8 @@ use crate::reader::{ModelDescription, Variable};
 
 /// Parses `xml` and checks what the FMI glue relies on: FMI 2.0, Co-Simulation only, the guid
 /// equal to the content hash, unique value references and names, a description on every
-/// variable, only Real, Integer and Boolean variables with parseable start values and bounds.
+/// variable, only Real, Integer and Boolean variables with parseable start values and bounds,
+/// and every start value within its variable's bounds.
 /// The error says what to change (for a stale guid, the right value).
 pub fn check_for_export(xml: &str) -> Result<ModelDescription, String> {
     let (declared, blanked) = blank_guid(xml).ok_or("the description has no guid attribute")?;
@@ -54,7 +57,22 @@ pub fn check_for_export(xml: &str) -> Result<ModelDescription, String> {
             return Err(format!("variable {} has no description", v.name));
         }
         start(v)?;
-        bounds(v)?;
+        let (min, max) = bounds(v)?;
+        if let (Some(lo), Some(hi)) = (min, max) {
+            if lo > hi {
+                return Err(format!("variable {}: min={lo} exceeds max={hi}", v.name));
+            }
+        }
+        if let Some(x) = start_number(v)? {
+            if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) {
+                return Err(format!(
+                    "variable {}: start={x} lies outside [{}, {}]",
+                    v.name,
+                    min.map_or("-inf".into(), |m| m.to_string()),
+                    max.map_or("inf".into(), |m| m.to_string())
+                ));
+            }
+        }
     }
     Ok(md)
 }
@@ -111,13 +129,38 @@ fn start(v: &Variable) -> Result<String, String> {
     })
 }
 
-/// An Integer's declared bounds, which the glue enforces when it is set.
-fn bounds(v: &Variable) -> Result<(Option<i32>, Option<i32>), String> {
-    if v.type_name != "Integer" {
-        return Ok((None, None));
-    }
-    let read = |what: &str, text: &Option<String>| -> Result<Option<i32>, String> {
-        text.as_deref().map(|t| parse(v, what, t)).transpose()
+/// A Real's or an Integer's start value as a number, for the check against its bounds.
+fn start_number(v: &Variable) -> Result<Option<f64>, String> {
+    let Some(text) = v.start.as_deref() else {
+        return Ok(None);
+    };
+    Ok(match v.type_name.as_str() {
+        "Real" => Some(parse::<f64>(v, "start", text)?),
+        "Integer" => Some(f64::from(parse::<i32>(v, "start", text)?)),
+        _ => None,
+    })
+}
+
+/// A Real's or an Integer's declared bounds, which the glue enforces when it is set. An
+/// Integer's are read as i32 (so `min="1.5"` is refused) and carried as f64, exact.
+fn bounds(v: &Variable) -> Result<(Option<f64>, Option<f64>), String> {
+    let read = |what: &str, text: &Option<String>| -> Result<Option<f64>, String> {
+        let Some(t) = text.as_deref() else {
+            return Ok(None);
+        };
+        let x = match v.type_name.as_str() {
+            "Real" => parse::<f64>(v, what, t)?,
+            "Integer" => f64::from(parse::<i32>(v, what, t)?),
+            _ => return Ok(None),
+        };
+        // Written into the generated source, where `inf` and `NaN` are no literals.
+        if !x.is_finite() {
+            return Err(format!(
+                "variable {}: {what}=\"{t}\" is not a finite number",
+                v.name
+            ));
+        }
+        Ok(Some(x))
     };
     Ok((read("min", &v.min)?, read("max", &v.max)?))
 }
@@ -212,5 +255,16 @@ pub fn generate(md: &ModelDescription, source: &str) -> Result<String, String> {
         .unwrap();
     }
     writeln!(s, "];").unwrap();
+    writeln!(
+        s,
+        "/// All of the above that the FMI glue takes, as `Model::DESCRIPTION`."
+    )
+    .unwrap();
+    writeln!(
+        s,
+        "pub const DESCRIPTION: Description = Description {{ guid: GUID, model_identifier: \
+         MODEL_IDENTIFIER, variables: VARIABLES, log_categories: LOG_CATEGORIES }};"
+    )
+    .unwrap();
     Ok(s)
 }

@@ -8,14 +8,19 @@
 //!   GUID, the model identifier, the log categories, one constant per value reference and the
 //!   variable table. The FMI glue names variables only through these, so an FMU's XML and its
 //!   code cannot drift apart;
-//! - [`build_script`]: the build script every FMU crate runs, over the two above.
+//! - [`build_script`]: the build script every FMU crate runs, the same one call
+//!   ([`write_model_description`]) over the two above, which also refuses a description whose
+//!   `<CoSimulation modelIdentifier>` is not the `[package.metadata.fmu] model-identifier` of
+//!   the crate's own `Cargo.toml`.
 
 pub mod build_script;
 pub mod codegen;
 pub mod guid;
 pub mod reader;
 
-pub use build_script::write_model_description;
+pub use build_script::{
+    check_model_identifier, generate_checked, manifest_model_identifier, write_model_description,
+};
 pub use codegen::{check_for_export, generate};
 pub use guid::{blank_guid, content_guid};
 pub use reader::{DefaultExperiment, DescriptionError, ModelDescription, Variable};

@@ -1,5 +1,7 @@
 //! Getting and setting variables, input derivatives and status: one generic path per kind of
-//! call, over the [`Scalar`] types Real, Integer and Boolean.
+//! call, over the [`Scalar`] types Real, Integer and Boolean. Every value is checked against
+//! the description here (type, causality and variability, finiteness, declared min/max), then
+//! read or written through the model's [field table](crate::table).
 //!
 //! Safety contract of every function: the FMI 2.0 standard's (see [`crate::functions`]).
 #![allow(clippy::missing_safety_doc)]
@@ -12,10 +14,11 @@ use crate::functions::{guard, out, slice, slice_mut};
 use crate::model::{Context, Model};
 use crate::outcome::{refuse, Outcome};
 use crate::phase::Function;
+use crate::table;
 use crate::variables::{lookup, no_strings, settable, Causality, Type, Variable};
 
-/// A variable type of the glue: its C type, the glue's check of a value, and the model's
-/// method for it.
+/// A variable type of the glue: its C type, the glue's check of a value, and the table's
+/// getter and setter for it.
 pub trait Scalar: Copy + Display {
     /// The FMI type.
     const TYPE: Type;
@@ -32,9 +35,9 @@ pub trait Scalar: Copy + Display {
         let _ = (v, x);
         Ok(())
     }
-    /// The model's getter for this type.
+    /// The getter for this type, through the model's field table.
     fn get<M: Model>(m: &mut M, ctx: &Context, v: &'static Variable) -> Outcome<Self>;
-    /// The model's setter for this type.
+    /// The setter for this type, through the model's field table (all or none).
     fn set<M: Model>(m: &mut M, ctx: &Context, values: &[(&'static Variable, Self)]) -> Outcome;
 }
 
@@ -51,7 +54,7 @@ impl Scalar for f64 {
         if !x.is_finite() {
             return refuse(format!("{} = {x}: a Real must be finite", v.describe()));
         }
-        Ok(())
+        v.check_bounds(x)
     }
     fn check_get(v: &Variable, x: f64) -> Outcome {
         // A backstop: models check their parameters and states so this cannot happen, but a
@@ -62,10 +65,10 @@ impl Scalar for f64 {
         Ok(())
     }
     fn get<M: Model>(m: &mut M, ctx: &Context, v: &'static Variable) -> Outcome<f64> {
-        m.get_real(ctx, v)
+        table::get_real(m, ctx, v)
     }
     fn set<M: Model>(m: &mut M, ctx: &Context, values: &[(&'static Variable, f64)]) -> Outcome {
-        m.set_reals(ctx, values)
+        table::set_reals(m, ctx, values)
     }
 }
 
@@ -79,23 +82,14 @@ impl Scalar for i32 {
         self
     }
     fn check_set(v: &Variable, x: i32) -> Outcome {
-        let below = v.min.is_some_and(|min| x < min);
-        let above = v.max.is_some_and(|max| x > max);
-        if below || above {
-            return refuse(format!(
-                "{} = {x} is outside its declared range [{}, {}]",
-                v.describe(),
-                v.min.map_or("-inf".into(), |m| m.to_string()),
-                v.max.map_or("inf".into(), |m| m.to_string())
-            ));
-        }
-        Ok(())
+        // Every i32 is exact in an f64, so the comparison is the Integer one.
+        v.check_bounds(f64::from(x))
     }
     fn get<M: Model>(m: &mut M, ctx: &Context, v: &'static Variable) -> Outcome<i32> {
-        m.get_integer(ctx, v)
+        table::get_integer(m, ctx, v)
     }
     fn set<M: Model>(m: &mut M, ctx: &Context, values: &[(&'static Variable, i32)]) -> Outcome {
-        m.set_integers(ctx, values)
+        table::set_integers(m, ctx, values)
     }
 }
 
@@ -113,10 +107,10 @@ impl Scalar for bool {
         Ok(())
     }
     fn get<M: Model>(m: &mut M, ctx: &Context, v: &'static Variable) -> Outcome<bool> {
-        m.get_boolean(ctx, v)
+        table::get_boolean(m, ctx, v)
     }
     fn set<M: Model>(m: &mut M, ctx: &Context, values: &[(&'static Variable, bool)]) -> Outcome {
-        m.set_booleans(ctx, values)
+        table::set_booleans(m, ctx, values)
     }
 }
 
@@ -180,7 +174,7 @@ pub unsafe fn strings<M: Model, S>(
 }
 
 /// fmi2SetRealInputDerivatives: first derivatives of Real inputs, checked, then handed to the
-/// model all at once.
+/// model all at once through its field table.
 pub unsafe fn set_real_input_derivatives<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -209,7 +203,7 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
             }
             checked.push((v, x));
         }
-        inst.model.set_input_derivatives(&inst.ctx, &checked)
+        table::set_input_derivatives(&mut inst.model, &inst.ctx, &checked)
     })
 }
 

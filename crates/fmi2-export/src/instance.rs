@@ -105,16 +105,21 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// fmi2ExitInitializationMode: whatever the model cannot start from puts the instance in
-    /// `Error`.
+    /// fmi2ExitInitializationMode. The model's refusal (parameters it cannot start from, all
+    /// of them named) leaves the instance in initialization mode, so the master can set other
+    /// values and call again, or free it; the model's failure puts it in `Error` (the guard's
+    /// handling of a [`Failure::Failed`]).
     pub fn exit_initialization_mode(&mut self) -> Outcome {
-        if let Err(Failure::Refused(m) | Failure::Failed(m)) =
-            self.model.exit_initialization(&self.ctx)
-        {
-            return Err(Failure::Failed(m));
+        match self.model.exit_initialization(&self.ctx) {
+            Ok(()) => {
+                self.set_phase(Phase::StepComplete);
+                Ok(())
+            }
+            // Values the master can still change: the phase stays InitializationMode.
+            Err(refusal @ Failure::Refused(_)) => Err(refusal),
+            // The model cannot go on from here: the guard puts the instance in Error.
+            Err(failure @ Failure::Failed(_)) => Err(failure),
         }
-        self.set_phase(Phase::StepComplete);
-        Ok(())
     }
 
     /// fmi2DoStep: checks the step against the FMU's time and the stop time, then steps.

@@ -1,7 +1,9 @@
 //! The generic FMI 2.0 Co-Simulation glue of the project's FMUs.
 //!
-//! An FMU crate implements [`Model`] (its variables, initialisation, step and state) and
-//! invokes [`export_fmi2!`] once; the glue supplies everything else, the same for every FMU:
+//! An FMU crate implements [`Model`] (its generated [`Description`], a [field table](table)
+//! saying where each variable lives, its initialisation, step and state), invokes
+//! [`export_fmi2!`] once, and calls [`table_check`] from one test; the glue supplies
+//! everything else, the same for every FMU:
 //!
 //! - [`phase`]: the state machine and the one table of which function is allowed when;
 //! - [`functions`]: the guard around every C entry point (null and foreign handles refused,
@@ -10,11 +12,15 @@
 //!   derivatives, the status functions;
 //! - [`variables`]: the variable table generated from the description and the checks made
 //!   against it (unknown VR, wrong type, set of an output or of a fixed parameter after
-//!   initialisation, non-finite Real, Integer outside its declared range);
+//!   initialisation, non-finite Real, Real or Integer outside its declared min/max);
+//! - [`table`]: the model's half of the table, where each value lives ([`Field`]), and the one
+//!   get/set dispatch through it; [`check`]: [`table_check`], which proves a model's table and
+//!   defaults against its description;
 //! - [`state`] and [`states`]: FMU states, their handles and their versioned serialization;
 //! - [`logger`]: messages to the master, honouring the log categories, `%` escaped.
 
 pub mod access;
+pub mod check;
 mod export;
 pub mod functions;
 pub mod instance;
@@ -24,15 +30,18 @@ pub mod outcome;
 pub mod phase;
 pub mod state;
 pub mod states;
+pub mod table;
 pub mod variables;
 
 /// The FMI 2.0 C types the exported functions use (for [`export_fmi2!`]).
 pub use fmi_sys;
 
+pub use check::table_check;
 pub use instance::{Instance, TIME_TOLERANCE};
 pub use logger::{Category, Logger};
 pub use model::{Context, Model};
 pub use outcome::{fail, refuse, Failure, Outcome};
 pub use phase::{Function, Phase};
 pub use state::Snapshot;
-pub use variables::{unhandled, Causality, Start, Type, Variability, Variable};
+pub use table::{Field, FieldOf, Fields};
+pub use variables::{unhandled, Causality, Description, Start, Type, Variability, Variable};

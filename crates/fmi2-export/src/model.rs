@@ -1,10 +1,15 @@
 //! What an FMU implements on top of the glue: the [`Model`] trait, and the [`Context`] (the
 //! glue's part of an instance) that each of its methods may read.
 //!
-//! The glue makes every check that does not depend on the model before calling it: the state
-//! machine, unknown value references and wrong types, sets of outputs and of fixed parameters
-//! after initialisation, non-finite Reals, Integers outside their declared range, the time and
-//! step size of fmi2DoStep and the stop time. A model's methods see only values that passed.
+//! A model supplies its generated description, a [field table](crate::table) saying where
+//! each variable's value lives, and its behaviour (initialisation, step, state); it writes no
+//! get/set dispatch. The glue makes every check that the description decides before calling
+//! it: the state machine, unknown value references and wrong types, sets of outputs and of
+//! fixed parameters after initialisation, non-finite Reals, Reals and Integers outside their
+//! declared min/max, the time and step size of fmi2DoStep and the stop time. A model's methods
+//! see only values that passed; what is left to a model are the checks that depend on several
+//! parameters together, made at fmi2ExitInitializationMode (and, for tunable ones, in
+//! [`Model::take`]) and refused with every parameter involved named.
 
 use std::fmt::Debug;
 
@@ -12,10 +17,11 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 
 use crate::logger::{Category, Logger};
-use crate::outcome::{refuse, Outcome};
+use crate::outcome::Outcome;
 use crate::phase::Phase;
 use crate::state::Snapshot;
-use crate::variables::{unhandled, Variable};
+use crate::table::Fields;
+use crate::variables::{Description, Variable};
 
 /// The glue's part of an instance: the master's logger, the phase and the experiment's times.
 #[derive(Debug)]
@@ -82,70 +88,75 @@ impl Context {
 
 /// One FMU's model behind the generic glue. `Default` is the model right after fmi2Instantiate.
 ///
-/// The `set_…` methods get every value of one call at once, already checked by the glue, and
-/// must take all of them or none (a refusal leaves the model as it was).
+/// A model names its description ([`Model::DESCRIPTION`], generated) and says where each of
+/// its variables lives ([`Model::FIELDS`]); the glue gets and sets every variable through that
+/// table. A set call edits copies of [`Model::Parameters`] and [`Model::Inputs`] and hands
+/// them to [`Model::take`], which takes all of them or none.
 pub trait Model: Default + 'static {
-    /// The description's GUID (generated from `modelDescription.xml`).
-    const GUID: &'static str;
-    /// The Co-Simulation model identifier (generated).
-    const MODEL_IDENTIFIER: &'static str;
-    /// The variable table (generated).
-    const VARIABLES: &'static [Variable];
-    /// The description's LogCategories (generated).
-    const LOG_CATEGORIES: &'static [&'static str];
+    /// The description, as the build script generates it from `modelDescription.xml`
+    /// (`description::DESCRIPTION`).
+    const DESCRIPTION: Description;
+    /// The description's GUID. Derived from [`Model::DESCRIPTION`]: not to be overridden.
+    const GUID: &'static str = Self::DESCRIPTION.guid;
+    /// The Co-Simulation model identifier. Derived: not to be overridden.
+    const MODEL_IDENTIFIER: &'static str = Self::DESCRIPTION.model_identifier;
+    /// The variable table. Derived: not to be overridden.
+    const VARIABLES: &'static [Variable] = Self::DESCRIPTION.variables;
+    /// The description's LogCategories. Derived: not to be overridden.
+    const LOG_CATEGORIES: &'static [&'static str] = Self::DESCRIPTION.log_categories;
     /// The first 8 bytes of a serialized state. Its first four bytes also tag instance and
     /// state handles (`XXXXINST`, `XXXXSTAT`), so they should name the FMU.
     const STATE_MAGIC: [u8; 8];
     /// The serialized state's format version: bump it when [`Model::Snapshot`] changes, so
     /// older bytes are refused rather than misread.
     const STATE_FORMAT_VERSION: u32;
+    /// Where each variable of the description lives: one field per value reference
+    /// ([`crate::check::table_check`] proves it in each FMU's tests).
+    const FIELDS: Fields<Self>;
 
+    /// The parameters as the master sets them (the table's Real, Integer, Choice and Boolean
+    /// fields point into it).
+    type Parameters: Clone;
+    /// The inputs as the master sets them (the table's Input fields), `()` for none.
+    type Inputs: Clone;
+    /// The outputs at the FMU's time (the table's Output fields), `()` for none.
+    type Outputs;
     /// The model's part of an FMU state (serialized with postcard after the glue's part).
     type Snapshot: Clone + Debug + PartialEq + Serialize + DeserializeOwned;
 
-    /// The value of a Real variable of the table.
-    fn get_real(&mut self, ctx: &Context, var: &'static Variable) -> Outcome<f64>;
+    /// The parameters as set. The glue reads them through the table; it writes them only
+    /// through [`Model::take`].
+    fn parameters(&mut self) -> &mut Self::Parameters;
 
-    /// The value of an Integer variable of the table.
-    fn get_integer(&mut self, ctx: &Context, var: &'static Variable) -> Outcome<i32> {
-        let _ = ctx;
-        unhandled(var)
-    }
+    /// The inputs as set, read like [`Model::parameters`].
+    fn inputs(&mut self) -> &mut Self::Inputs;
 
-    /// The value of a Boolean variable of the table.
-    fn get_boolean(&mut self, ctx: &Context, var: &'static Variable) -> Outcome<bool> {
-        let _ = ctx;
-        unhandled(var)
-    }
+    /// The outputs now; a refusal (outputs that cannot be computed yet) names the reason.
+    fn outputs(&mut self, ctx: &Context) -> Outcome<Self::Outputs>;
 
-    /// Takes new values of settable Real variables (all or none).
-    fn set_reals(&mut self, ctx: &Context, values: &[(&'static Variable, f64)]) -> Outcome;
-
-    /// Takes new values of settable Integer variables (all or none), within their bounds.
-    fn set_integers(&mut self, ctx: &Context, values: &[(&'static Variable, i32)]) -> Outcome {
-        let _ = ctx;
-        values.first().map_or(Ok(()), |(v, _)| unhandled(v))
-    }
-
-    /// Takes new values of settable Boolean variables (all or none).
-    fn set_booleans(&mut self, ctx: &Context, values: &[(&'static Variable, bool)]) -> Outcome {
-        let _ = ctx;
-        values.first().map_or(Ok(()), |(v, _)| unhandled(v))
-    }
-
-    /// fmi2SetRealInputDerivatives: finite first derivatives of Real inputs (all or none).
-    /// The default refuses (a description without canInterpolateInputs).
-    fn set_input_derivatives(
+    /// Takes the values of one set call, every one already checked by the glue against the
+    /// description: new parameters when the call set any, new inputs when it set any. All or
+    /// none: a refusal must leave the model as it was. The default stores them.
+    fn take(
         &mut self,
         ctx: &Context,
-        values: &[(&'static Variable, f64)],
+        parameters: Option<Self::Parameters>,
+        inputs: Option<Self::Inputs>,
     ) -> Outcome {
-        let _ = (ctx, values);
-        refuse("input derivatives are not accepted (canInterpolateInputs=false)")
+        let _ = ctx;
+        if let Some(p) = parameters {
+            *self.parameters() = p;
+        }
+        if let Some(i) = inputs {
+            *self.inputs() = i;
+        }
+        Ok(())
     }
 
-    /// fmi2ExitInitializationMode: build what stepping needs. Any failure puts the instance
-    /// in `Error` (it cannot step).
+    /// fmi2ExitInitializationMode: build what stepping needs. A refusal (parameters that
+    /// cannot go together: its message names every one involved, with its value) keeps the
+    /// instance in initialization mode, where the master may set other values and call again;
+    /// a failure puts it in `Error`.
     fn exit_initialization(&mut self, ctx: &Context) -> Outcome;
 
     /// fmi2DoStep from `t` (the FMU's time, checked) over `h` (finite, > 0, within the stop

@@ -10,8 +10,8 @@ use std::sync::Mutex;
 
 use fmi2_export::fmi_sys::fmi2::*;
 use fmi2_export::{
-    export_fmi2, refuse, unhandled, Causality, Context, Model, Outcome, Snapshot, Start, Type,
-    Variability, Variable,
+    export_fmi2, refuse, Causality, Context, Description, Field, Fields, Model, Outcome, Snapshot,
+    Start, Type, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -80,8 +80,8 @@ const VARIABLES: &[Variable] = &[
         Start::Real(0.0),
     ),
     Variable {
-        min: Some(1),
-        max: Some(3),
+        min: Some(1.0),
+        max: Some(3.0),
         ..var(
             "repeat",
             vr::REPEAT,
@@ -101,13 +101,19 @@ const VARIABLES: &[Variable] = &[
     ),
 ];
 
+/// The parameters as set.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-struct IntegratorState {
-    u: f64,
+struct Params {
     k: f64,
     y0: f64,
     repeat: i32,
     frozen: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct IntegratorState {
+    params: Params,
+    u: f64,
     y: f64,
 }
 
@@ -117,99 +123,94 @@ struct Integrator(IntegratorState);
 impl Default for Integrator {
     fn default() -> Self {
         Integrator(IntegratorState {
+            params: Params {
+                k: 1.0,
+                y0: 0.0,
+                repeat: 1,
+                frozen: false,
+            },
             u: 0.0,
-            k: 1.0,
-            y0: 0.0,
-            repeat: 1,
-            frozen: false,
             y: 0.0,
         })
     }
 }
 
+type IntegratorField = Field<Params, f64, f64, Integrator>;
+
+/// Where each variable lives.
+const FIELDS: &[(u32, IntegratorField)] = &[
+    (
+        vr::U,
+        Field::Input {
+            value: |u| u,
+            rate: None,
+        },
+    ),
+    (vr::Y, Field::Output(|y| *y)),
+    (vr::K, Field::Real(|p| &mut p.k)),
+    (vr::Y0, Field::Real(|p| &mut p.y0)),
+    (vr::REPEAT, Field::Integer(|p| &mut p.repeat)),
+    (vr::FROZEN, Field::Boolean(|p| &mut p.frozen)),
+];
+
 impl Model for Integrator {
-    const GUID: &'static str = GUID;
-    const MODEL_IDENTIFIER: &'static str = "Integrator";
-    const VARIABLES: &'static [Variable] = VARIABLES;
-    const LOG_CATEGORIES: &'static [&'static str] = &[
-        "logEvents",
-        "logCalls",
-        "logStatusWarning",
-        "logStatusError",
-        "logStatusFatal",
-        "logAll",
-    ];
+    const DESCRIPTION: Description = Description {
+        guid: GUID,
+        model_identifier: "Integrator",
+        variables: VARIABLES,
+        log_categories: &[
+            "logEvents",
+            "logCalls",
+            "logStatusWarning",
+            "logStatusError",
+            "logStatusFatal",
+            "logAll",
+        ],
+    };
     const STATE_MAGIC: [u8; 8] = *b"INTGSTAT";
     const STATE_FORMAT_VERSION: u32 = 7;
+    const FIELDS: Fields<Self> = FIELDS;
+    type Parameters = Params;
+    type Inputs = f64;
+    type Outputs = f64;
     type Snapshot = IntegratorState;
 
-    fn get_real(&mut self, _: &Context, v: &'static Variable) -> Outcome<f64> {
-        let s = &self.0;
-        Ok(match v.vr {
-            vr::U => s.u,
-            vr::Y => s.y,
-            vr::K => s.k,
-            vr::Y0 => s.y0,
-            _ => return unhandled(v),
-        })
+    fn parameters(&mut self) -> &mut Params {
+        &mut self.0.params
     }
 
-    fn get_integer(&mut self, _: &Context, v: &'static Variable) -> Outcome<i32> {
-        match v.vr {
-            vr::REPEAT => Ok(self.0.repeat),
-            _ => unhandled(v),
+    fn inputs(&mut self) -> &mut f64 {
+        &mut self.0.u
+    }
+
+    fn outputs(&mut self, _: &Context) -> Outcome<f64> {
+        Ok(self.0.y)
+    }
+
+    fn take(&mut self, _: &Context, params: Option<Params>, u: Option<f64>) -> Outcome {
+        // The model's own refusal, after the glue's checks passed.
+        if params.as_ref().is_some_and(|p| p.k == 13.0) {
+            return refuse("k = 13 is unlucky");
         }
-    }
-
-    fn get_boolean(&mut self, _: &Context, v: &'static Variable) -> Outcome<bool> {
-        match v.vr {
-            vr::FROZEN => Ok(self.0.frozen),
-            _ => unhandled(v),
+        if let Some(p) = params {
+            self.0.params = p;
         }
-    }
-
-    fn set_reals(&mut self, _: &Context, values: &[(&'static Variable, f64)]) -> Outcome {
-        let mut s = self.0.clone();
-        for &(v, x) in values {
-            match v.vr {
-                vr::U => s.u = x,
-                // The model's own refusal, after the glue's checks passed.
-                vr::K if x == 13.0 => return refuse("k = 13 is unlucky"),
-                vr::K => s.k = x,
-                vr::Y0 => {
-                    s.y0 = x;
-                    s.y = x;
-                }
-                _ => return unhandled(v),
-            }
-        }
-        self.0 = s;
-        Ok(())
-    }
-
-    fn set_integers(&mut self, _: &Context, values: &[(&'static Variable, i32)]) -> Outcome {
-        for &(_, x) in values {
-            self.0.repeat = x;
-        }
-        Ok(())
-    }
-
-    fn set_booleans(&mut self, _: &Context, values: &[(&'static Variable, bool)]) -> Outcome {
-        for &(_, x) in values {
-            self.0.frozen = x;
+        if let Some(u) = u {
+            self.0.u = u;
         }
         Ok(())
     }
 
     fn exit_initialization(&mut self, _: &Context) -> Outcome {
+        self.0.y = self.0.params.y0;
         Ok(())
     }
 
     fn do_step(&mut self, _: &Context, _t: f64, h: f64) -> Outcome {
         let s = &mut self.0;
-        if !s.frozen {
-            for _ in 0..s.repeat {
-                s.y += s.k * s.u * h / s.repeat as f64;
+        if !s.params.frozen {
+            for _ in 0..s.params.repeat {
+                s.y += s.params.k * s.u * h / s.params.repeat as f64;
             }
         }
         if h > 100.0 {
@@ -347,6 +348,11 @@ fn last_message() -> String {
     let last = log.last().cloned().unwrap_or_default();
     log.clear();
     last
+}
+
+#[test]
+fn the_table_serves_the_description() {
+    fmi2_export::table_check::<Integrator>().unwrap();
 }
 
 #[test]

@@ -3,8 +3,12 @@
 //! At a communication point the output is the next sample's voltage for the strain now set
 //! (direct feedthrough, [`Controller::preview`]); fmi2DoStep over h runs the h/T samples of the
 //! step with that strain held and refuses a step that is not a whole multiple of T.
+//!
+//! The glue gets and sets every variable through [`FIELDS`], checked against the description
+//! (declared min/max included); [`ControllerParameters::validate`] makes the checks that
+//! involve several parameters, at fmi2ExitInitializationMode.
 
-use fmi2_export::{fail, refuse, unhandled, Context, Model, Outcome, Snapshot, Variable};
+use fmi2_export::{fail, refuse, Context, Description, Field, Fields, Model, Outcome, Snapshot};
 use serde::{Deserialize, Serialize};
 
 use crate::description::vr;
@@ -33,105 +37,89 @@ fn message(e: ControlError) -> String {
     e.to_string()
 }
 
-impl ControllerFmu {
+/// The field of one of the controller's variables.
+type ControllerField = Field<ControllerParameters, f64, f64, ControllerFmu>;
+
+/// Where each variable of the description lives: the parameters, the strain input, the
+/// voltage output (the model's only output, so the outputs are that one number).
+pub const FIELDS: &[(u32, ControllerField)] = &[
+    (
+        vr::STRAIN,
+        Field::Input {
+            value: |strain| strain,
+            rate: None,
+        },
+    ),
+    (vr::ACTUATOR_VOLTAGE, Field::Output(|voltage| *voltage)),
+    (
+        vr::LAW,
+        Field::Choice {
+            get: |p| p.law as i32,
+            set: |p, code| {
+                p.law = Law::from_code(code).ok_or("must be 1 (P), 2 (strain rate) or 3 (PPF)")?;
+                Ok(())
+            },
+        },
+    ),
+    (
+        vr::PROPORTIONAL_GAIN,
+        Field::Real(|p| &mut p.proportional_gain),
+    ),
+    (vr::RATE_GAIN, Field::Real(|p| &mut p.rate_gain)),
+    (
+        vr::DIFFERENTIATOR_FREQUENCY,
+        Field::Real(|p| &mut p.differentiator_frequency),
+    ),
+    (
+        vr::DIFFERENTIATOR_DAMPING,
+        Field::Real(|p| &mut p.differentiator_damping),
+    ),
+    (vr::PPF_GAIN, Field::Real(|p| &mut p.ppf_gain)),
+    (vr::PPF_FREQUENCY, Field::Real(|p| &mut p.ppf_frequency)),
+    (vr::PPF_DAMPING, Field::Real(|p| &mut p.ppf_damping)),
+    (vr::PIEZO_CONSTANT, Field::Real(|p| &mut p.piezo_constant)),
+    (vr::VOLTAGE_MIN, Field::Real(|p| &mut p.voltage_min)),
+    (vr::VOLTAGE_MAX, Field::Real(|p| &mut p.voltage_max)),
+    (
+        vr::STRAIN_REFERENCE,
+        Field::Real(|p| &mut p.strain_reference),
+    ),
+    (vr::SAMPLE_PERIOD, Field::Real(|p| &mut p.sample_period)),
+];
+
+impl Model for ControllerFmu {
+    const DESCRIPTION: Description = crate::description::DESCRIPTION;
+    const STATE_MAGIC: [u8; 8] = *b"FLCTSTAT";
+    const STATE_FORMAT_VERSION: u32 = 1;
+    const FIELDS: Fields<Self> = FIELDS;
+    type Parameters = ControllerParameters;
+    type Inputs = f64;
+    type Outputs = f64;
+    type Snapshot = ControllerSnapshot;
+
+    fn parameters(&mut self) -> &mut ControllerParameters {
+        &mut self.params
+    }
+
+    fn inputs(&mut self) -> &mut f64 {
+        &mut self.strain
+    }
+
     /// The output now: the built controller's preview, or before initialisation ends that of a
     /// controller built from the parameters as set.
-    fn voltage(&self) -> Outcome<f64> {
+    fn outputs(&mut self, _: &Context) -> Outcome<f64> {
         let preview = match &self.controller {
             Some(c) => c.preview(self.strain),
             None => Controller::new(&self.params).and_then(|c| c.preview(self.strain)),
         };
         preview.or_else(|e| refuse(message(e)))
     }
-}
 
-impl Model for ControllerFmu {
-    const GUID: &'static str = crate::description::GUID;
-    const MODEL_IDENTIFIER: &'static str = crate::description::MODEL_IDENTIFIER;
-    const VARIABLES: &'static [Variable] = crate::description::VARIABLES;
-    const LOG_CATEGORIES: &'static [&'static str] = crate::description::LOG_CATEGORIES;
-    const STATE_MAGIC: [u8; 8] = *b"FLCTSTAT";
-    const STATE_FORMAT_VERSION: u32 = 1;
-    type Snapshot = ControllerSnapshot;
-
-    fn get_real(&mut self, _: &Context, v: &'static Variable) -> Outcome<f64> {
-        let p = &self.params;
-        Ok(match v.vr {
-            vr::STRAIN => self.strain,
-            vr::ACTUATOR_VOLTAGE => return self.voltage(),
-            vr::PROPORTIONAL_GAIN => p.proportional_gain,
-            vr::RATE_GAIN => p.rate_gain,
-            vr::DIFFERENTIATOR_FREQUENCY => p.differentiator_frequency,
-            vr::DIFFERENTIATOR_DAMPING => p.differentiator_damping,
-            vr::PPF_GAIN => p.ppf_gain,
-            vr::PPF_FREQUENCY => p.ppf_frequency,
-            vr::PPF_DAMPING => p.ppf_damping,
-            vr::PIEZO_CONSTANT => p.piezo_constant,
-            vr::VOLTAGE_MIN => p.voltage_min,
-            vr::VOLTAGE_MAX => p.voltage_max,
-            vr::STRAIN_REFERENCE => p.strain_reference,
-            vr::SAMPLE_PERIOD => p.sample_period,
-            _ => return unhandled(v),
-        })
-    }
-
-    fn get_integer(&mut self, _: &Context, v: &'static Variable) -> Outcome<i32> {
-        match v.vr {
-            vr::LAW => Ok(self.params.law as i32),
-            _ => unhandled(v),
-        }
-    }
-
-    fn set_reals(&mut self, _: &Context, values: &[(&'static Variable, f64)]) -> Outcome {
-        let mut p = self.params.clone();
-        let mut strain = self.strain;
-        for &(v, x) in values {
-            let field = match v.vr {
-                vr::STRAIN => &mut strain,
-                vr::PROPORTIONAL_GAIN => &mut p.proportional_gain,
-                vr::RATE_GAIN => &mut p.rate_gain,
-                vr::DIFFERENTIATOR_FREQUENCY => &mut p.differentiator_frequency,
-                vr::DIFFERENTIATOR_DAMPING => &mut p.differentiator_damping,
-                vr::PPF_GAIN => &mut p.ppf_gain,
-                vr::PPF_FREQUENCY => &mut p.ppf_frequency,
-                vr::PPF_DAMPING => &mut p.ppf_damping,
-                vr::PIEZO_CONSTANT => &mut p.piezo_constant,
-                vr::VOLTAGE_MIN => &mut p.voltage_min,
-                vr::VOLTAGE_MAX => &mut p.voltage_max,
-                vr::STRAIN_REFERENCE => &mut p.strain_reference,
-                vr::SAMPLE_PERIOD => &mut p.sample_period,
-                _ => return unhandled(v),
-            };
-            *field = x;
-        }
-        self.params = p;
-        self.strain = strain;
-        Ok(())
-    }
-
-    fn set_integers(&mut self, _: &Context, values: &[(&'static Variable, i32)]) -> Outcome {
-        let mut law = self.params.law;
-        for &(v, x) in values {
-            match v.vr {
-                vr::LAW => match Law::from_code(x) {
-                    Some(l) => law = l,
-                    None => return refuse(format!("law = {x}: must be 1 (P), 2 or 3")),
-                },
-                _ => return unhandled(v),
-            }
-        }
-        self.params.law = law;
-        Ok(())
-    }
-
+    /// Parameters the controller cannot run with are refused (the master may correct them and
+    /// call again), each message naming every parameter involved.
     fn exit_initialization(&mut self, _: &Context) -> Outcome {
-        match Controller::new(&self.params) {
-            Ok(c) => {
-                self.controller = Some(c);
-                Ok(())
-            }
-            Err(e) => fail(message(e)),
-        }
+        self.controller = Some(Controller::new(&self.params).or_else(|e| refuse(message(e)))?);
+        Ok(())
     }
 
     fn do_step(&mut self, _: &Context, _t: f64, h: f64) -> Outcome {

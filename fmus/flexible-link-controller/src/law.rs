@@ -107,6 +107,29 @@ pub enum ControlError {
         /// What it must be.
         reason: &'static str,
     },
+    /// Driver limits that cross (each finite on its own).
+    #[error("voltage_min = {min} must not exceed voltage_max = {max}")]
+    CrossedLimits {
+        /// voltage_min [V].
+        min: f64,
+        /// voltage_max [V].
+        max: f64,
+    },
+    /// A filter frequency at or above the Nyquist frequency of the sample period.
+    #[error(
+        "{name} = {value} Hz must be below the Nyquist frequency 1/(2·sample_period) = \
+         {nyquist} Hz of sample_period = {period} s"
+    )]
+    AboveNyquist {
+        /// The FMU name of the frequency.
+        name: &'static str,
+        /// Its value [Hz].
+        value: f64,
+        /// 1/(2·sample_period) [Hz].
+        nyquist: f64,
+        /// sample_period [s].
+        period: f64,
+    },
     /// A non-finite strain sample.
     #[error("strain = {0} is not finite")]
     NonFiniteStrain(f64),
@@ -181,23 +204,26 @@ impl ControllerParameters {
             }
         }
         if self.voltage_min > self.voltage_max {
-            return invalid(
-                "voltage_min",
-                self.voltage_min,
-                "must not exceed voltage_max",
-            );
+            return Err(ControlError::CrossedLimits {
+                min: self.voltage_min,
+                max: self.voltage_max,
+            });
         }
         let nyquist = 0.5 / t;
         for (name, value) in [
             ("differentiator_frequency", self.differentiator_frequency),
             ("ppf_frequency", self.ppf_frequency),
         ] {
-            if !(value.is_finite() && value > 0.0 && value < nyquist) {
-                return invalid(
+            if !(value.is_finite() && value > 0.0) {
+                return invalid(name, value, "must be finite and > 0");
+            }
+            if value >= nyquist {
+                return Err(ControlError::AboveNyquist {
                     name,
                     value,
-                    "must be > 0 and below the Nyquist frequency 1/(2·sample_period)",
-                );
+                    nyquist,
+                    period: t,
+                });
             }
         }
         for (name, value) in [

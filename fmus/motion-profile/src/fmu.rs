@@ -5,8 +5,14 @@
 //! t and then steps every FMU from t to t + h, so with communication_step = h the plant holds
 //! exactly the mean θ̈ of the step it is taking and reaches θ̇(t + h) exactly. The profile has
 //! no state but time, which the glue keeps.
+//!
+//! The glue gets and sets every variable through [`FIELDS`], checked against the description
+//! (declared min/max included); [`MotionParameters::build`] makes the checks that involve
+//! several parameters, at fmi2ExitInitializationMode.
 
-use fmi2_export::{fail, refuse, unhandled, Category, Context, Model, Outcome, Snapshot, Variable};
+use fmi2_export::{
+    refuse, Category, Context, Description, Field, Fields, Model, Outcome, Snapshot,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::description::vr;
@@ -62,14 +68,52 @@ impl MotionParameters {
     }
 }
 
+/// The outputs at the FMU's time t.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MotionOutputs {
+    /// The mean θ̈ over [t, t + communication_step] [rad/s²].
+    pub motor_acceleration: f64,
+    /// θ̇(t) [rad/s].
+    pub motor_speed: f64,
+    /// θ(t) [rad].
+    pub motor_angle: f64,
+}
+
 /// The FMU instance's model.
 #[derive(Clone, Debug, Default)]
 pub struct MotionFmu {
     params: MotionParameters,
+    /// The profile has no inputs: the glue's view of them is this empty value.
+    inputs: (),
     profile: Option<Profile>,
     /// Whether a step other than communication_step has been logged already.
     warned: bool,
 }
+
+/// The field of one of the profile's variables.
+type MotionField = Field<MotionParameters, (), MotionOutputs, MotionFmu>;
+
+/// Where each variable of the description lives: the outputs and the parameters.
+pub const FIELDS: &[(u32, MotionField)] = &[
+    (
+        vr::MOTOR_ACCELERATION,
+        Field::Output(|y| y.motor_acceleration),
+    ),
+    (vr::MOTOR_SPEED, Field::Output(|y| y.motor_speed)),
+    (vr::MOTOR_ANGLE, Field::Output(|y| y.motor_angle)),
+    (vr::PROFILE, Field::Integer(|p| &mut p.profile)),
+    (vr::ANGLE, Field::Real(|p| &mut p.angle)),
+    (vr::DURATION, Field::Real(|p| &mut p.duration)),
+    (vr::START_TIME, Field::Real(|p| &mut p.start_time)),
+    (
+        vr::ACCELERATION_FRACTION,
+        Field::Real(|p| &mut p.acceleration_fraction),
+    ),
+    (
+        vr::COMMUNICATION_STEP,
+        Field::Real(|p| &mut p.communication_step),
+    ),
+];
 
 impl MotionFmu {
     fn profile(&self) -> Outcome<Profile> {
@@ -81,76 +125,38 @@ impl MotionFmu {
 }
 
 impl Model for MotionFmu {
-    const GUID: &'static str = crate::description::GUID;
-    const MODEL_IDENTIFIER: &'static str = crate::description::MODEL_IDENTIFIER;
-    const VARIABLES: &'static [Variable] = crate::description::VARIABLES;
-    const LOG_CATEGORIES: &'static [&'static str] = crate::description::LOG_CATEGORIES;
+    const DESCRIPTION: Description = crate::description::DESCRIPTION;
     const STATE_MAGIC: [u8; 8] = *b"MOTNSTAT";
     const STATE_FORMAT_VERSION: u32 = 1;
+    const FIELDS: Fields<Self> = FIELDS;
+    type Parameters = MotionParameters;
+    type Inputs = ();
+    type Outputs = MotionOutputs;
     type Snapshot = MotionParameters;
 
-    fn get_real(&mut self, ctx: &Context, v: &'static Variable) -> Outcome<f64> {
-        let p = &self.params;
+    fn parameters(&mut self) -> &mut MotionParameters {
+        &mut self.params
+    }
+
+    fn inputs(&mut self) -> &mut () {
+        &mut self.inputs
+    }
+
+    fn outputs(&mut self, ctx: &Context) -> Outcome<MotionOutputs> {
+        let profile = self.profile()?;
         let t = ctx.time();
-        Ok(match v.vr {
-            vr::MOTOR_ACCELERATION => self
-                .profile()?
-                .average_acceleration(t, p.communication_step),
-            vr::MOTOR_SPEED => self.profile()?.speed_at(t),
-            vr::MOTOR_ANGLE => self.profile()?.angle_at(t),
-            vr::ANGLE => p.angle,
-            vr::DURATION => p.duration,
-            vr::START_TIME => p.start_time,
-            vr::ACCELERATION_FRACTION => p.acceleration_fraction,
-            vr::COMMUNICATION_STEP => p.communication_step,
-            _ => return unhandled(v),
+        Ok(MotionOutputs {
+            motor_acceleration: profile.average_acceleration(t, self.params.communication_step),
+            motor_speed: profile.speed_at(t),
+            motor_angle: profile.angle_at(t),
         })
     }
 
-    fn get_integer(&mut self, _: &Context, v: &'static Variable) -> Outcome<i32> {
-        match v.vr {
-            vr::PROFILE => Ok(self.params.profile),
-            _ => unhandled(v),
-        }
-    }
-
-    fn set_reals(&mut self, _: &Context, values: &[(&'static Variable, f64)]) -> Outcome {
-        let mut p = self.params.clone();
-        for &(v, x) in values {
-            let field = match v.vr {
-                vr::ANGLE => &mut p.angle,
-                vr::DURATION => &mut p.duration,
-                vr::START_TIME => &mut p.start_time,
-                vr::ACCELERATION_FRACTION => &mut p.acceleration_fraction,
-                vr::COMMUNICATION_STEP => &mut p.communication_step,
-                _ => return unhandled(v),
-            };
-            *field = x;
-        }
-        self.params = p;
-        Ok(())
-    }
-
-    fn set_integers(&mut self, _: &Context, values: &[(&'static Variable, i32)]) -> Outcome {
-        let mut p = self.params.clone();
-        for &(v, x) in values {
-            match v.vr {
-                vr::PROFILE => p.profile = x,
-                _ => return unhandled(v),
-            }
-        }
-        self.params = p;
-        Ok(())
-    }
-
+    /// Parameters that define no profile are refused (the master may correct them and call
+    /// again), the message naming every parameter involved.
     fn exit_initialization(&mut self, _: &Context) -> Outcome {
-        match self.params.build() {
-            Ok(p) => {
-                self.profile = Some(p);
-                Ok(())
-            }
-            Err(e) => fail(e),
-        }
+        self.profile = Some(self.params.build().or_else(refuse)?);
+        Ok(())
     }
 
     fn do_step(&mut self, ctx: &Context, _t: f64, h: f64) -> Outcome {
@@ -181,6 +187,7 @@ impl Model for MotionFmu {
         };
         *self = MotionFmu {
             params: s.model.clone(),
+            inputs: (),
             profile,
             warned: false,
         };

@@ -35,6 +35,22 @@ pub enum ProfileError {
         /// What the value must be.
         reason: &'static str,
     },
+    /// A trapezoidal move's acceleration fraction outside (0, 0.5].
+    #[error(
+        "acceleration_fraction = {0} must be in (0, 0.5] for profile = 3 (trapezoidal): the \
+         acceleration and deceleration phases cannot overlap"
+    )]
+    TrapezoidFraction(f64),
+    /// A move so short for its angle that its peak acceleration overflows.
+    #[error(
+        "duration = {duration} is so short for angle = {angle} that the acceleration overflows"
+    )]
+    TooFast {
+        /// The move's duration [s].
+        duration: f64,
+        /// The angle turned [rad].
+        angle: f64,
+    },
 }
 
 /// A rest-to-rest move of `angle` in `duration` from `start_time` on: at rest at 0 before,
@@ -88,11 +104,7 @@ impl Profile {
         } = shape
         {
             if !(a > 0.0 && a <= 0.5) {
-                return invalid(
-                    "acceleration_fraction",
-                    a,
-                    "must be in (0, 0.5]: the acceleration and deceleration phases cannot overlap",
-                );
+                return Err(ProfileError::TrapezoidFraction(a));
             }
         }
         // A move so short or so long that its peak acceleration overflows is no move.
@@ -103,11 +115,7 @@ impl Profile {
             start_time,
         };
         if !profile.peak_acceleration().is_finite() {
-            return invalid(
-                "duration",
-                duration,
-                "is so short for this angle that the acceleration overflows",
-            );
+            return Err(ProfileError::TooFast { duration, angle });
         }
         Ok(profile)
     }

@@ -1,0 +1,79 @@
+//! The controller's field table against its description, and the checks of its parameters
+//! that the description's bounds cannot make (several parameters together), through the
+//! exported functions: refused at fmi2ExitInitializationMode with every parameter named, the
+//! instance left in initialization mode so the values can be corrected.
+
+use flexible_link_controller::description::{vr, GUID};
+use flexible_link_controller::fmu::ControllerFmu;
+use flexible_link_controller::*;
+use fmi2_export::fmi_sys::fmi2::*;
+use fmi2_recorder::texts;
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
+const ERROR: fmi2Status = fmi2Status_fmi2Error;
+
+fmi2_recorder::in_process_fmu!(GUID);
+
+#[test]
+fn the_field_table_serves_the_description() {
+    fmi2_export::table_check::<ControllerFmu>().unwrap();
+}
+
+#[test]
+fn a_real_outside_its_declared_range_is_refused_when_set() {
+    let fmu = Fmu::new("range");
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
+    }
+    assert_eq!(fmu.set_real(vr::SAMPLE_PERIOD, -1.0), ERROR);
+    let log = texts("range").join("\n");
+    assert!(
+        log.contains("sample_period (vr 14) = -1 is outside its declared range [0, inf]"),
+        "{log}"
+    );
+    assert_eq!(fmu.get_real(vr::SAMPLE_PERIOD), 1e-3, "unchanged");
+}
+
+/// Fixing the values named in the refusal lets initialisation end and the controller run.
+fn refused_then_fixed(name: &str, bad: &[(u32, f64)], names: &[&str], fix: &[(u32, f64)]) {
+    let fmu = Fmu::new(name);
+    assert_eq!(fmu.initialise(bad), ERROR);
+    let log = texts(name).join("\n");
+    for n in names {
+        assert!(log.contains(n), "{n} not in {log}");
+    }
+    for &(r, x) in fix {
+        assert_eq!(fmu.set_real(r, x), OK);
+    }
+    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
+    assert_eq!(fmu.step(0.0, 1e-3), OK);
+}
+
+#[test]
+fn crossed_voltage_limits_are_refused_naming_both_and_can_be_corrected() {
+    refused_then_fixed(
+        "crossed",
+        &[(vr::VOLTAGE_MIN, 10.0), (vr::VOLTAGE_MAX, 0.0)],
+        &["voltage_min = 10 must not exceed voltage_max = 0"],
+        &[(vr::VOLTAGE_MAX, 20.0)],
+    );
+}
+
+#[test]
+fn a_filter_above_the_nyquist_frequency_is_refused_naming_the_sample_period() {
+    // 1/(2·0.004 s) = 125 Hz.
+    refused_then_fixed(
+        "nyquist2",
+        &[
+            (vr::SAMPLE_PERIOD, 4e-3),
+            (vr::DIFFERENTIATOR_FREQUENCY, 200.0),
+        ],
+        &[
+            "differentiator_frequency = 200 Hz",
+            "Nyquist frequency 1/(2·sample_period) = 125 Hz",
+            "sample_period = 0.004 s",
+        ],
+        &[(vr::SAMPLE_PERIOD, 1e-3)],
+    );
+}
