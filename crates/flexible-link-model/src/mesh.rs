@@ -144,18 +144,18 @@ impl Mesh {
                 let end = start + p.actuator.length;
                 // Model II puts a node at the experiment's gauge site, 0.111 m.
                 if end >= PRESET_GAUGE_POSITION {
-                    return Err(invalid(
-                        "actuator_length",
-                        p.actuator.length,
-                        "Model II needs clamp_length + actuator_length < 0.111 m",
-                    ));
+                    return Err(ParameterError::Inconsistent(format!(
+                        "Model II needs clamp_length + actuator_length < 0.111 m: \
+                         clamp_length = {start}, actuator_length = {}",
+                        p.actuator.length
+                    )));
                 }
                 if PRESET_GAUGE_POSITION >= p.total_length() {
-                    return Err(invalid(
-                        "link_length",
-                        p.link.length,
-                        "Model II needs the link to reach beyond 0.111 m",
-                    ));
+                    return Err(ParameterError::Inconsistent(format!(
+                        "Model II needs clamp_length + link_length > 0.111 m: \
+                         clamp_length = {start}, link_length = {}",
+                        p.link.length
+                    )));
                 }
                 let patch = Segment {
                     length: p.actuator.length,

@@ -214,6 +214,10 @@ pub enum ParameterError {
         /// Why, as the rest of a sentence.
         reason: &'static str,
     },
+    /// Parameters each valid on its own but not together: the message names every one of
+    /// them with its value.
+    #[error("{0}")]
+    Inconsistent(String),
     /// A structural parameter changed after the model was built.
     #[error("{name} cannot be changed after initialisation (structural parameter)")]
     NotTunable {
@@ -304,11 +308,12 @@ impl Parameters {
         finite("initial_speed", self.initial_speed)?;
         let x = self.gauge_position;
         if !(x.is_finite() && x >= self.clamp.length && x <= self.total_length()) {
-            return Err(invalid(
-                "gauge_position",
-                x,
-                "must lie on the link, between clamp_length and clamp_length + link_length",
-            ));
+            return Err(ParameterError::Inconsistent(format!(
+                "gauge_position = {x} must lie on the link, between clamp_length = {} and \
+                 clamp_length + link_length = {}",
+                self.clamp.length,
+                self.total_length()
+            )));
         }
         Ok(())
     }
@@ -320,21 +325,19 @@ impl Parameters {
         finite("voltage_min", self.voltage_min)?;
         finite("voltage_max", self.voltage_max)?;
         if self.voltage_min > self.voltage_max {
-            return Err(invalid(
-                "voltage_min",
-                self.voltage_min,
-                "must not exceed voltage_max",
-            ));
+            return Err(ParameterError::Inconsistent(format!(
+                "voltage_min = {} must not exceed voltage_max = {}",
+                self.voltage_min, self.voltage_max
+            )));
         }
         // The moment d1·E at either driver limit must be a number.
         if !(self.piezo_constant * self.voltage_min).is_finite()
             || !(self.piezo_constant * self.voltage_max).is_finite()
         {
-            return Err(invalid(
-                "piezo_constant",
-                self.piezo_constant,
-                "times voltage_min or voltage_max overflows",
-            ));
+            return Err(ParameterError::Inconsistent(format!(
+                "piezo_constant = {} times voltage_min = {} or voltage_max = {} overflows",
+                self.piezo_constant, self.voltage_min, self.voltage_max
+            )));
         }
         Ok(())
     }
