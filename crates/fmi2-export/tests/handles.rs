@@ -14,31 +14,39 @@ use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
 use fmi2_export::fmi_sys::fmi2::*;
-use fmi2_export::{export_fmi2, Context, Model, Outcome, Snapshot, Variable};
+use fmi2_export::{export_fmi2, Context, Description, Fields, Model, Outcome, Snapshot};
 
 const GUID: &str = "{00000000-0000-0000-0000-0000000000c1}";
 
-/// The model: nothing but the glue's clock.
+/// The model: nothing but the glue's clock (no parameters, inputs or outputs).
 #[derive(Default)]
-struct Clock;
+struct Clock((), ());
 
 impl Model for Clock {
-    const GUID: &'static str = GUID;
-    const MODEL_IDENTIFIER: &'static str = "Clock";
-    const VARIABLES: &'static [Variable] = &[];
-    const LOG_CATEGORIES: &'static [&'static str] = &["logStatusError", "logAll"];
+    const DESCRIPTION: Description = Description {
+        guid: GUID,
+        model_identifier: "Clock",
+        variables: &[],
+        log_categories: &["logStatusError", "logAll"],
+    };
     const STATE_MAGIC: [u8; 8] = *b"CLOCKSTA";
     const STATE_FORMAT_VERSION: u32 = 1;
+    const FIELDS: Fields<Self> = &[];
+    type Parameters = ();
+    type Inputs = ();
+    type Outputs = ();
     type Snapshot = ();
 
-    fn get_real(&mut self, _: &Context, v: &'static Variable) -> Outcome<f64> {
-        fmi2_export::unhandled(v)
+    fn parameters(&mut self) -> &mut () {
+        &mut self.0
     }
 
-    fn set_reals(&mut self, _: &Context, values: &[(&'static Variable, f64)]) -> Outcome {
-        values
-            .first()
-            .map_or(Ok(()), |(v, _)| fmi2_export::unhandled(v))
+    fn inputs(&mut self) -> &mut () {
+        &mut self.1
+    }
+
+    fn outputs(&mut self, _: &Context) -> Outcome<()> {
+        Ok(())
     }
 
     fn exit_initialization(&mut self, _: &Context) -> Outcome {
