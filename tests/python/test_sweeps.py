@@ -1,12 +1,11 @@
 """The parameter-study package `flexlink_piezo` (python/): runs, metrics, sweeps and the CLI.
 
 Expected values come from outside the code under test: the moves' closed-form angles, metrics of
-signals whose answers are known by construction, the figures `cargo fmu demo` reports (a second
-master, in Rust, with its own metric code), and the same points run one by one without Dask.
+signals whose answers are known by construction and the same points run one by one without Dask.
+The figures `cargo fmu demo` reports (a second master, in Rust) are test_demo_results.py's.
 """
 
 import math
-import os
 import re
 import subprocess
 import sys
@@ -14,8 +13,6 @@ import sys
 import numpy as np
 import pandas as pd
 import pytest
-
-from conftest import REPO, _target_dir
 
 fl = pytest.importorskip("flexlink_piezo")
 
@@ -66,7 +63,7 @@ def test_metrics_of_signals_with_known_answers():
     h = 1e-3
     t = np.arange(0, 5.0 + h / 2, h)
     # A unit peak at 0.1 s, a sine of amplitude 0.01 (within 2 % of the peak? no: 1 %) from
-    # 1.0 s, and a last excursion of 0.05 at 1.500 s: settled at the next sample, 1.501 s.
+    # 1.0 s, and a last excursion of 0.05 at 1.500 s: the last sample outside the band.
     strain = np.zeros_like(t)
     strain[100] = -1.0
     strain[1500] = 0.05
@@ -79,89 +76,17 @@ def test_metrics_of_signals_with_known_answers():
                        "actuator_voltage": np.minimum(request, 150.0)})
     m = fl.metrics(df, move_end=3.0)
     assert m["peak_abs_strain"] == 1.0
-    assert m["settling_time"] == pytest.approx(1.501, abs=1e-12)
-    # Over [3, 5] s the sine runs 10 whole periods: RMS = A/√2 (2001 samples, both ends 0).
+    assert m["settling_time"] == pytest.approx(1.5, abs=1e-12)
+    # Over [3, 5) s the sine runs 10 whole periods: RMS = A/√2 (2000 samples).
     assert m["residual_rms_strain"] == pytest.approx(0.01 / math.sqrt(2), rel=1e-3)
     assert m["max_abs_voltage"] == 150.0 and m["max_abs_voltage_request"] == 200.0
     assert m["saturation_time"] == pytest.approx(0.25, abs=1e-9)
     # Against another run's peak, the band is wider: 2 % of 3 covers the late excursion.
-    assert fl.metrics(df, move_end=3.0, reference_peak=3.0)["settling_time"] == pytest.approx(0.101)
+    assert fl.metrics(df, move_end=3.0, reference_peak=3.0)["settling_time"] == pytest.approx(0.1)
     # A run that has not settled, and one too short for the residual window.
     df.loc[len(df) - 1, "strain"] = 0.5
-    m = fl.metrics(df, move_end=4.0)
+    m = fl.metrics(df, move_end=3.5)
     assert math.isnan(m["settling_time"]) and math.isnan(m["residual_rms_strain"])
-
-
-@pytest.fixture(scope="module")
-def demo_dir(fmu_file, tmp_path_factory):
-    """The output of `cargo fmu demo`: target/demo if it is newer than the FMU, else a fresh
-    run of the demo on this FMU (about a minute)."""
-    out = _target_dir() / "demo"
-    report = out / "report.md"
-    if report.is_file() and report.stat().st_mtime > fmu_file.stat().st_mtime:
-        return out
-    if os.environ.get("FLEXLINK_SKIP_DEMO"):
-        pytest.skip("no up-to-date target/demo/report.md and FLEXLINK_SKIP_DEMO is set")
-    out = tmp_path_factory.mktemp("demo")
-    subprocess.run(["cargo", "fmu", "demo", "--fmu", str(fmu_file), "--out", str(out)],
-                   cwd=REPO, check=True, stdout=subprocess.DEVNULL)
-    return out
-
-
-def _duration_from_first_sample(a1, angle, h=1e-3):
-    """The cycloid's T from θ̈ held over the first step, (2πΘ/T²) sin(πh/T) — the demo's
-    mid-step value, written at full precision — by bisection (it falls as T grows)."""
-    f = lambda T: 2 * math.pi * angle / T**2 * math.sin(math.pi * h / T)  # noqa: E731
-    lo, hi = 0.01, 10.0
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if f(mid) > a1 else (lo, mid)
-    return 0.5 * (lo + hi)
-
-
-def _report_row(report, cells_re):
-    m = re.search(r"^\|\s*" + cells_re + r".*$", report, re.M)
-    assert m, cells_re
-    return [c.strip() for c in m.group(0).strip("|").split("|")]
-
-
-def test_metrics_on_the_demos_traces_give_its_report(fmu_file, demo_dir):
-    out = demo_dir
-    report = (out / "report.md").read_text()
-    # Study 3: profile B's uncontrolled peak, over its CSV (the move and 3 s after).
-    row = _report_row(report, r"B\s*\|\s*calibrated")
-    move = pd.read_csv(out / "move_B_calibrated.csv")
-    df = pd.DataFrame({"time": move["t_s"], "strain": move["strain_model2"]})
-    t_move = float(row[2])
-    assert f"{fl.metrics(df, move_end=t_move)['peak_abs_strain'] * 1e6:.1f}" == row[5].lstrip("-")
-    # Study 4: peak and the largest voltage asked, from the CSV of each controlled run; the
-    # request is (Kp/d1)·ε of the previous sample, d1 the default 1e-3 N·m/V.
-    for kp in (600, 800, 1000):
-        row = _report_row(report, rf"calibrated\s*\|\s*one-sided[^|]*\|\s*{kp}(\.0)?\s*\|")
-        trace = pd.read_csv(out / f"control_one_sided_kp{kp}.csv")
-        strain = trace["strain_controlled"].to_numpy()
-        request = np.concatenate([[0.0], kp / 1e-3 * strain[:-1]])
-        df = pd.DataFrame({"time": trace["t_s"], "strain": strain, "voltage_request": request,
-                           "actuator_voltage": trace["voltage_applied_V"]})
-        m = fl.metrics(df, move_end=t_move)
-        assert f"{m['peak_abs_strain'] * 1e6:.1f}" == row[3].lstrip("-"), kp
-        assert f"{m['max_abs_voltage_request']:.0f}" == row[6], kp
-        assert m["max_abs_voltage"] == 150.0 and m["saturation_time"] > 0
-    # Settling needs the whole 60 s run the CSVs cut short: rerun it here with the demo's
-    # mid-step θ̈ (the run reproduces the demo's strain sample for sample), then compare.
-    row = _report_row(report, r"calibrated\s*\|\s*none")
-    # The report prints the calibrated Iz to 7 digits and T to 4: T comes back exactly from the
-    # first θ̈ sample; Iz's rounding (≤ 5e-7 relative) moves the strain by about as much.
-    iz = float(re.search(r"\*\*calibrated\*\*[^\n]*?Iz = ([0-9.]+e-12) m", report).group(1))
-    t_exact = _duration_from_first_sample(move["motor_acceleration_rad_s2"][1], math.pi / 2)
-    assert t_exact == pytest.approx(t_move, abs=5e-5)
-    run = fl.run(fmu=fmu_file, parameters={"link_area_moment": iz}, stop_time=60.0,
-                 move=fl.CycloidalMove(math.pi / 2, t_exact, hold="midpoint"))
-    shown = pd.read_csv(out / "control_one_sided_kp600.csv")["strain_uncontrolled"].to_numpy()
-    peak = np.max(np.abs(shown))
-    np.testing.assert_allclose(run["strain"].to_numpy()[: len(shown)], shown, rtol=0,
-                               atol=1e-5 * peak)
-    assert f"{fl.metrics(run, move_end=t_exact)['settling_time']:.2f}" == row[5]
 
 
 # ---------------------------------------------------------------- sweeps

@@ -1,9 +1,11 @@
 //! `cargo fmu demo`: builds `FlexibleLinkPiezo.fmu` ([`crate::build`]), opens the packed
 //! archive as an FMI master would ([`crate::importer`]) and runs the paper's studies through it
-//! ([`studies`]), writing CSV files, PNG plots and `report.md` to `target/demo/`.
+//! ([`studies`]), writing CSV files, PNG plots, `report.md` and `results.json` (the report's figures and the
+//! traces they come from, [`results`]) to `target/demo/`.
 
 mod output;
 mod plot;
+mod results;
 mod signal;
 mod sim;
 mod studies;

@@ -1,5 +1,5 @@
-//! Signal processing for the studies: the spectrum of a free vibration, its peaks, peak values and
-//! settling times of strain histories.
+//! Signal processing for the studies: the spectrum of a free vibration and its peaks. The figures
+//! of merit of a run (peak, settling, residual RMS, saturation) are `run_metrics`'s.
 
 use rustfft::{num_complex::Complex, FftPlanner};
 
@@ -82,24 +82,6 @@ pub fn peaks(
     found
 }
 
-/// The value of largest magnitude, with its sign.
-pub fn signed_peak(x: &[f64]) -> f64 {
-    x.iter()
-        .copied()
-        .fold(0.0, |m: f64, v| if v.abs() > m.abs() { v } else { m })
-}
-
-/// The 2% settling time: the first sample time after which |x| stays within `band` for the rest of
-/// the record (`t` and `x` of equal length). `None` if the last sample is still outside the band.
-/// 0 if the record never leaves it.
-pub fn settling_time(t: &[f64], x: &[f64], band: f64) -> Option<f64> {
-    match x.iter().rposition(|v| v.abs() > band) {
-        None => Some(0.0),
-        Some(i) if i + 1 < x.len() => Some(t[i + 1]),
-        Some(_) => None,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -124,16 +106,5 @@ mod tests {
         assert!((p[0].frequency - f1).abs() < 0.1 * df, "{p:?}, bin {df}");
         assert!((p[1].frequency - f2).abs() < 0.1 * df, "{p:?}, bin {df}");
         assert!(p[0].amplitude > p[1].amplitude);
-    }
-
-    #[test]
-    fn settling_time_is_when_the_signal_enters_the_band_for_good() {
-        let t: Vec<f64> = (0..6).map(|i| i as f64).collect();
-        let x = [0.0, 5.0, -3.0, 1.5, 0.5, -0.2];
-        assert_eq!(settling_time(&t, &x, 1.0), Some(4.0));
-        assert_eq!(settling_time(&t, &x, 10.0), Some(0.0));
-        assert_eq!(settling_time(&t, &[0.0, 0.0, 2.0], 1.0), None);
-        assert_eq!(signed_peak(&x), 5.0);
-        assert_eq!(signed_peak(&[1.0, -4.0, 3.0]), -4.0);
     }
 }

@@ -1,5 +1,5 @@
-//! Runs of the packed FMU for the studies: a parameter set, a model preset, a motor motion and
-//! an optional P controller, stepped at 1 kHz through the FMI functions.
+//! Open-loop runs of the packed plant FMU for the studies: a parameter set, a model preset and a
+//! motor motion, stepped at 1 kHz through the FMI functions.
 
 use crate::importer::{Fmu, Instance, Value};
 
@@ -72,17 +72,7 @@ pub fn calibrate(
     ))
 }
 
-/// A saturated proportional controller E = (Kp/d1)·ε, the strain read at the previous
-/// communication point, the driver limited to [v_min, v_max] (by the FMU's own saturation).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Control {
-    /// Kp [N·m per unit strain].
-    pub kp: f64,
-    pub v_min: f64,
-    pub v_max: f64,
-}
-
-/// A simulated history at the communication points t = 0, H, 2H, …
+/// A simulated open-loop history at the communication points t = 0, H, 2H, …
 #[derive(Clone, Debug, Default)]
 pub struct Trace {
     pub t: Vec<f64>,
@@ -92,82 +82,44 @@ pub struct Trace {
     pub acceleration: Vec<f64>,
     /// Motor angle [rad].
     pub angle: Vec<f64>,
-    /// The voltage the driver applied over the step that ends here (actuator_moment / d1) [V].
-    pub voltage: Vec<f64>,
-    /// Peak |requested voltage| before the driver's saturation [V].
-    pub peak_request: f64,
     /// Set when the FMU refused a step (e.g. a diverging run): the message.
     pub failure: Option<String>,
 }
 
-impl Trace {
-    pub fn peak_abs(&self) -> f64 {
-        self.strain.iter().fold(0.0, |m: f64, v| m.max(v.abs()))
-    }
-}
-
-/// Steps the FMU from 0 to at most `t_max` at 1 kHz with θ̈(t) = `acceleration(t)` (held over each
-/// step at its mid-point value), with the controller if any.
+/// Steps the FMU from 0 to at most `t_max` at 1 kHz, open loop, holding θ̈ = `held(t)` over each
+/// step [t, t + H]: for a motion profile its exact mean over the step
+/// ([`motion_profile::Profile::average_acceleration`], what the MotionProfile FMU hands out), so
+/// θ̇ is exact at every communication point. Closed loops run through the three FMUs
+/// ([`super::system`]).
 pub fn simulate(
     fmu: &Fmu,
     set: &ParamSet,
     model: i32,
-    acceleration: &dyn Fn(f64) -> f64,
-    control: Option<Control>,
+    held: &dyn Fn(f64) -> f64,
     t_max: f64,
 ) -> Result<Trace, String> {
-    let limits = control
-        .map(|c| {
-            vec![
-                ("voltage_min", Value::Real(c.v_min)),
-                ("voltage_max", Value::Real(c.v_max)),
-            ]
-        })
-        .unwrap_or_default();
     let steps = (t_max / H - 1e-9).ceil() as usize;
     // The stop time a little beyond the last communication point, so rounding never refuses it.
-    let mut inst = start(fmu, set, model, &limits, steps as f64 * H + 0.5 * H)?;
-    let [acc, volt, strain, angle, moment] = [
-        "motor_acceleration",
-        "actuator_voltage",
-        "strain",
-        "motor_angle",
-        "actuator_moment",
-    ]
-    .map(|n| fmu.vr(n));
-    let (acc, volt, strain, angle, moment) = (acc?, volt?, strain?, angle?, moment?);
-    let d1 = inst.real("piezo_constant")?;
+    let mut inst = start(fmu, set, model, &[], steps as f64 * H + 0.5 * H)?;
+    let [acc, strain, angle] = ["motor_acceleration", "strain", "motor_angle"].map(|n| fmu.vr(n));
+    let (acc, strain, angle) = (acc?, strain?, angle?);
     let mut tr = Trace::default();
-    let mut eps = inst.get_real(strain)?;
     tr.t.push(0.0);
-    tr.strain.push(eps);
-    tr.acceleration.push(acceleration(0.0));
+    tr.strain.push(inst.get_real(strain)?);
+    tr.acceleration.push(held(0.0));
     tr.angle.push(inst.get_real(angle)?);
-    tr.voltage.push(0.0);
     for n in 0..steps {
         let t = n as f64 * H; // never accumulated
-        let a = acceleration(t + 0.5 * H);
+        let a = held(t);
         inst.set_real(acc, a)?;
-        if let Some(c) = control {
-            let e = c.kp / d1 * eps;
-            tr.peak_request = tr.peak_request.max(e.abs());
-            inst.set_real(volt, e)?;
-        }
         if let Err(e) = inst.do_step(t, H) {
             tr.failure = Some(e);
             break;
         }
-        let t1 = (n + 1) as f64 * H;
-        eps = inst.get_real(strain)?;
-        tr.t.push(t1);
-        tr.strain.push(eps);
+        tr.t.push((n + 1) as f64 * H);
+        tr.strain.push(inst.get_real(strain)?);
         tr.acceleration.push(a);
         tr.angle.push(inst.get_real(angle)?);
-        tr.voltage.push(if model == 2 {
-            inst.get_real(moment)? / d1
-        } else {
-            0.0
-        });
     }
     if tr.failure.is_none() {
         inst.terminate()?;

@@ -30,12 +30,26 @@ pub struct Move {
     pub key: &'static str,
     /// The name the tables show.
     pub name: &'static str,
-    /// The FMU's `profile` code (1 cycloidal, 2 bang-bang).
+    /// The FMU's `profile` code (1 cycloidal, 2 bang-bang, as its description numbers them).
     pub profile: i32,
     /// Angle [rad].
     pub angle: f64,
     /// Duration T [s].
     pub duration: f64,
+}
+
+impl Move {
+    /// The move as the motion crate's closed form (what the MotionProfile FMU computes), for
+    /// runs that hold its exact step means without the FMU.
+    pub fn closed_form(&self) -> Result<motion_profile::Profile, String> {
+        let shape = match self.profile {
+            1 => motion_profile::Shape::Cycloidal,
+            2 => motion_profile::Shape::BangBang,
+            p => return Err(format!("Move::closed_form: no profile code {p} (1 or 2)")),
+        };
+        motion_profile::Profile::new(shape, self.angle, self.duration, 0.0)
+            .map_err(|e| format!("Move::closed_form ({}): {e}", self.key))
+    }
 }
 
 /// One loop run: the plant's set, the move, the controller's start values (None: open loop)
@@ -108,9 +122,9 @@ pub struct LoopTrace {
 }
 
 impl LoopTrace {
-    /// Peak |ε|.
+    /// Peak |ε| ([`run_metrics::peak`]).
     pub fn peak(&self) -> f64 {
-        self.strain.iter().fold(0.0, |m: f64, s| m.max(s.abs()))
+        run_metrics::peak(&self.strain)
     }
 
     /// The largest ε and the most negative one, (max ε, min ε).
@@ -120,39 +134,6 @@ impl LoopTrace {
             .fold((f64::NEG_INFINITY, f64::INFINITY), |(hi, lo), &s| {
                 (hi.max(s), lo.min(s))
             })
-    }
-
-    /// The last time |ε| exceeds 2 % of the run's own peak [s]; None if that is the last
-    /// sample (not settled within the run).
-    pub fn settling_time(&self) -> Option<f64> {
-        let bound = 0.02 * self.peak();
-        match self.strain.iter().rposition(|s| s.abs() > bound) {
-            None => Some(0.0),
-            Some(k) if k + 1 < self.strain.len() => Some(self.t[k]),
-            Some(_) => None,
-        }
-    }
-
-    /// RMS of ε over the samples t_k ∈ [from, from + 2 s) (as many as the run has).
-    pub fn residual_rms(&self, from: f64) -> f64 {
-        let k0 = ((from / self.step).round() as usize).min(self.strain.len());
-        let k1 = (((from + 2.0) / self.step).round() as usize).min(self.strain.len());
-        let w = &self.strain[k0..k1];
-        (w.iter().map(|s| s * s).sum::<f64>() / w.len().max(1) as f64).sqrt()
-    }
-
-    /// Largest |E| held [V].
-    pub fn peak_voltage(&self) -> f64 {
-        self.voltage.iter().fold(0.0, |m: f64, v| m.max(v.abs()))
-    }
-
-    /// Time the driver spends at its limit [s].
-    pub fn saturated_time(&self, limit: f64) -> f64 {
-        self.voltage
-            .iter()
-            .filter(|v| v.abs() >= limit * (1.0 - 1e-12))
-            .count() as f64
-            * self.step
     }
 }
 
@@ -455,9 +436,9 @@ mod tests {
         );
         let tr = sys.run(&case).unwrap();
         assert!(
-            tr.failure.is_none() && tr.peak_voltage() < 150.0,
+            tr.failure.is_none() && run_metrics::max_voltage(&tr.voltage) < 150.0,
             "{}",
-            tr.peak_voltage()
+            run_metrics::max_voltage(&tr.voltage)
         );
         let dm = LinearModel::from_parameters(&Parameters::model_ii(), 0.0)
             .unwrap()

@@ -1,16 +1,19 @@
 //! Study 4: the paper's P law closed around the FMU on profile B, three gains and two drivers,
 //! for both parameter sets.
 
+use super::controllers::D1;
+use super::laws;
 use super::moves::cycloidal;
 use super::{
     paper, progress, us, xy, Ctx, Driver, CALIBRATED, CONTROL_TIME, DRIVERS, TABLE1, V_MAX,
 };
 use crate::demo::output::{fmt, fmt_opt, Table};
 use crate::demo::plot::{Panel, Reference, Series, GREY, PALETTE};
-use crate::demo::signal;
-use crate::demo::sim::{self, Control, ParamSet, Trace, H};
-use crate::importer::Fmu;
+use crate::demo::results::{ControlResults, ControlRow, RunFigures, RunInput};
+use crate::demo::sim::{ParamSet, H};
+use crate::demo::system::{Case, LoopTrace, System};
 use flexible_link_piezo::model::Parameters;
+use run_metrics::signed_peak;
 use std::fmt::Write as _;
 use std::time::Instant;
 
@@ -29,32 +32,70 @@ pub(super) struct ControlResult {
     pub(super) peak: f64,
     pub(super) reduction: f64,
     pub(super) settling: Option<f64>,
+    /// The largest |E| the P law asked for, (Kp/d₁)·max |ε| over the samples it was given [V].
     pub(super) peak_request: f64,
-    pub(super) trace: Trace,
+    pub(super) trace: LoopTrace,
 }
 
+/// The P law at `kp` with `driver` (None: open loop) through the three FMUs on the cycloidal
+/// move of duration `t_move`, [`CONTROL_TIME`] long.
 pub(super) fn control_run(
-    fmu: &Fmu,
+    system: &System,
     set: &ParamSet,
     t_move: f64,
-    control: Option<Control>,
-) -> Result<Trace, String> {
-    let m = cycloidal(t_move);
-    sim::simulate(fmu, set, 2, &|t| m.acceleration(t), control, CONTROL_TIME)
+    control: Option<(Driver, f64)>,
+) -> Result<LoopTrace, String> {
+    let mut case = Case::at_1khz(
+        set,
+        cycloidal(t_move),
+        control.and_then(|(_, kp)| laws::p(kp).values),
+        D1,
+        V_MAX,
+        CONTROL_TIME,
+    );
+    case.one_sided = control.is_some_and(|(d, _)| d.one_sided);
+    system.run(&case)
 }
 
-pub(super) fn evaluate(tr: Trace, uncontrolled_peak: f64) -> ControlResult {
-    let peak = signal::signed_peak(&tr.strain);
+/// Records a study 4 or 5 run's figures and trace for results.json: the settling band 2 % of
+/// `uncontrolled_peak`, saturation at [`V_MAX`].
+pub(super) fn record(
+    cx: &Ctx,
+    name: String,
+    r: &ControlResult,
+    t_move: f64,
+    uncontrolled_peak: f64,
+) -> Result<RunFigures, String> {
+    RunFigures::record(
+        cx.out,
+        RunInput {
+            name,
+            t: &r.trace.t,
+            step: r.trace.step,
+            strain: &r.trace.strain,
+            voltage: Some(&r.trace.voltage),
+            move_end: t_move,
+            reference: Some(uncontrolled_peak),
+            limit: Some(V_MAX),
+            failed: r.trace.failure.is_some(),
+        },
+    )
+}
+
+/// The figures of `tr` under the P law at `kp` (0: open loop), its settling band 2 % of
+/// `uncontrolled_peak` (the same band for every case of a set).
+pub(super) fn evaluate(tr: LoopTrace, uncontrolled_peak: f64, kp: f64) -> ControlResult {
+    let peak = signed_peak(&tr.strain);
     let settling = if tr.failure.is_some() {
         None
     } else {
-        signal::settling_time(&tr.t, &tr.strain, 0.02 * uncontrolled_peak.abs())
+        run_metrics::settling_time(&tr.t, &tr.strain, Some(uncontrolled_peak))
     };
     ControlResult {
         peak,
         reduction: (1.0 - peak.abs() / uncontrolled_peak.abs()) * 100.0,
         settling,
-        peak_request: tr.peak_request,
+        peak_request: kp / D1 * run_metrics::peak(&tr.strain),
         trace: tr,
     }
 }
@@ -68,6 +109,7 @@ fn paper_control(kp: f64, one_sided: bool) -> Option<f64> {
 
 pub(super) fn study(
     cx: &mut Ctx,
+    system: &System,
     sets: &[ParamSet],
     fast: &[f64],
     started: Instant,
@@ -75,16 +117,18 @@ pub(super) fn study(
     let _ = write!(
         cx.report,
         "## 4. Vibration control\n\n\
-         The paper's P law E = (Kp/d₁)(ε − ε_d), ε_d = 0, closed around the FMU at 1 kHz: at each \
-         communication point the master reads `strain`, sets `actuator_voltage` to (Kp/d₁)·ε \
-         (d₁ = `piezo_constant`, read from the FMU) and steps 1 ms; the FMU's driver clips the \
-         voltage to [`voltage_min`, `voltage_max`] = {} V (one-sided) or {} V \
-         (both sides). Move: profile B of each set. Each run lasts {CONTROL_TIME} s.\n\n\
+         The paper's P law E = (Kp/d₁)(ε − ε_d), ε_d = 0, closed at 1 kHz through the three \
+         packed FMUs as in study 7: `MotionProfile.fmu` gives θ̈ (the exact mean over the coming \
+         step), the plant's `strain` goes to `FlexibleLinkController.fmu` (law 1, \
+         `proportional_gain` = Kp, `piezo_constant` = d₁ = {D1} N·m/V as in the plant), whose \
+         `actuator_voltage` (Kp/d₁)·ε, clipped to [`voltage_min`, `voltage_max`] = {} V \
+         (one-sided) or {} V (both sides), goes back to the plant in the same communication \
+         point; then all three step 1 ms. Move: profile B of each set. Each run lasts \
+         {CONTROL_TIME} s.\n\n\
          **Definitions.** Peak: the signed strain of largest magnitude over the run. Reduction: \
-         1 − |peak| / |uncontrolled peak|. **2% settling time**: the time from the start of the \
-         move after which |ε| stays within 2% of the uncontrolled peak |ε| (the same band for \
-         every case of a set) until the end of the {CONTROL_TIME} s run; \"—\" if it is still \
-         outside at the end.\n\n",
+         1 − |peak| / |uncontrolled peak|. **2% settling time** (docs/METRICS.md): the last time |ε| \
+         exceeds 2% of the uncontrolled peak |ε| (the same band for every case of a set) within \
+         the {CONTROL_TIME} s run; \"> {CONTROL_TIME}\" if it still does at the end.\n\n",
         voltage_range(&DRIVERS[0]),
         voltage_range(&DRIVERS[1]),
     );
@@ -98,16 +142,31 @@ pub(super) fn study(
         "largest E asked [V]",
         "paper, measured peak [µε] (reduction)",
     ]);
-    let mut overview: Vec<(String, Driver, f64, Trace)> = Vec::new();
+    let mut overview: Vec<(String, Driver, f64, LoopTrace)> = Vec::new();
     // Calibrated set: (reduction %, settling, peak |E| asked) per case, and the uncontrolled settling.
     let mut primary: Vec<(f64, Option<f64>, f64)> = Vec::new();
     let mut primary_unc_settling = None;
     let mut uncontrolled_trace = None;
+    let mut rows = Vec::new();
     for (k, set) in sets.iter().enumerate().rev() {
         let t_move = fast[k];
-        let unc = control_run(cx.fmu, set, t_move, None)?;
-        let unc_peak = signal::signed_peak(&unc.strain);
-        let unc_res = evaluate(unc.clone(), unc_peak);
+        let unc = control_run(system, set, t_move, None)?;
+        let unc_peak = signed_peak(&unc.strain);
+        let unc_res = evaluate(unc.clone(), unc_peak, 0.0);
+        rows.push(ControlRow {
+            set: set.name.into(),
+            driver: "none".into(),
+            kp_nm: 0.0,
+            reduction_percent: unc_res.reduction,
+            peak_request_v: 0.0,
+            run: record(
+                cx,
+                format!("control_{}_none", set.key),
+                &unc_res,
+                t_move,
+                unc_peak,
+            )?,
+        });
         t.row(vec![
             set.name.into(),
             "none".into(),
@@ -125,12 +184,11 @@ pub(super) fn study(
         let shown = t_move + SHOWN_AFTER_MOVE;
         for d in DRIVERS {
             for kp in KPS {
-                let c = Control {
+                let r = evaluate(
+                    control_run(system, set, t_move, Some((d, kp)))?,
+                    unc_peak,
                     kp,
-                    v_min: d.v_min,
-                    v_max: V_MAX,
-                };
-                let r = evaluate(control_run(cx.fmu, set, t_move, Some(c))?, unc_peak);
+                );
                 let paper_ref = paper_control(kp, d.one_sided);
                 let mut paper_cell = paper_ref
                     .map(|p| format!("{p} ({:.1}%)", paper::measured_reduction(p)))
@@ -144,6 +202,20 @@ pub(super) fn study(
                             * 100.0
                     );
                 }
+                rows.push(ControlRow {
+                    set: set.name.into(),
+                    driver: d.key.into(),
+                    kp_nm: kp,
+                    reduction_percent: r.reduction,
+                    peak_request_v: r.peak_request,
+                    run: record(
+                        cx,
+                        format!("control_{}_{}_kp{kp}", set.key, d.key),
+                        &r,
+                        t_move,
+                        unc_peak,
+                    )?,
+                });
                 t.row(vec![
                     set.name.into(),
                     d.name.into(),
@@ -246,6 +318,10 @@ pub(super) fn study(
         }
         progress(&format!("  control: {} set done", set.name), started);
     }
+    cx.results.study4 = Some(ControlResults {
+        run_time_s: CONTROL_TIME,
+        rows,
+    });
     cx.table(
         &format!(
             "4. P control on the 90° move (profile B: T = {:.4} s calibrated, {:.4} s Table I)",
@@ -280,14 +356,14 @@ pub(super) fn study(
                 "paper, measured uncontrolled |peak| {} µε",
                 paper::MEAS_UNCONTROLLED.abs()
             ),
-            value: signal::signed_peak(&unc.strain).signum() * paper::MEAS_UNCONTROLLED.abs(),
+            value: signed_peak(&unc.strain).signum() * paper::MEAS_UNCONTROLLED.abs(),
             color: GREY,
         });
         for (kp, one, v) in paper::MEAS_CONTROLLED {
             if one == d.one_sided {
                 p.h_refs.push(Reference {
                     label: format!("paper, measured Kp = {kp}: |peak| {} µε", v.abs()),
-                    value: signal::signed_peak(&unc.strain).signum() * v.abs(),
+                    value: signed_peak(&unc.strain).signum() * v.abs(),
                     color: if kp == KPS[0] { PALETTE[1] } else { PALETTE[2] },
                 });
             }
@@ -329,10 +405,7 @@ pub(super) fn study(
     let patch_from = geometry.clamp.length;
     let patch_to = patch_from + geometry.actuator.length;
     let gauge = geometry.gauge_position;
-    let d1 = cx
-        .fmu
-        .start("demo_probe", &[], 1.0)?
-        .real("piezo_constant")?;
+    let d1 = D1;
     let _ = write!(
         cx.report,
         "**What this shows, and why it differs from the paper.** With the calibrated set, P \

@@ -7,6 +7,7 @@ use super::laws::{self, Law, LoopModes};
 use super::{paper, us, xy, Ctx, V_MAX};
 use crate::demo::output::{fmt, fmt_opt, Table};
 use crate::demo::plot::{Panel, Series, GREY, PALETTE};
+use crate::demo::results::{AuthorityRow, ControllerResults, ControllerRow, RunFigures, RunInput};
 use crate::demo::sim::ParamSet;
 use crate::demo::system::{Case, LoopTrace, Move, System};
 use std::f64::consts::PI;
@@ -59,17 +60,40 @@ type Outcome = (String, &'static str, String, f64, f64, Option<f64>, bool);
 /// one sample of delay).
 type PLoops<'a> = (&'a str, f64, Vec<(String, f64, f64)>);
 
-/// One row of the comparison.
+/// One row of the comparison: the run's figures (docs/METRICS.md) and its trace.
 struct Row {
-    peak: f64,
-    settling: Option<f64>,
-    rms: f64,
-    voltage: f64,
-    saturated: f64,
+    figures: RunFigures,
     trace: LoopTrace,
 }
 
-fn measure(system: &System, set: &ParamSet, mv: Move, law: &Law) -> Result<Row, String> {
+impl Row {
+    fn peak(&self) -> f64 {
+        self.figures.peak_abs_strain
+    }
+    fn rms(&self) -> f64 {
+        self.figures.residual_rms_strain.unwrap_or(f64::NAN)
+    }
+}
+
+/// Records `tr` (a run on `mv` at E_max = [`V_MAX`]) for results.json as `name`.
+fn record(cx: &Ctx, name: String, tr: &LoopTrace, mv: Move) -> Result<RunFigures, String> {
+    RunFigures::record(
+        cx.out,
+        RunInput {
+            name,
+            t: &tr.t,
+            step: tr.step,
+            strain: &tr.strain,
+            voltage: Some(&tr.voltage),
+            move_end: mv.duration,
+            reference: None,
+            limit: Some(V_MAX),
+            failed: tr.failure.is_some(),
+        },
+    )
+}
+
+fn measure(cx: &Ctx, system: &System, set: &ParamSet, mv: Move, law: &Law) -> Result<Row, String> {
     let tr = system.run(&Case::at_1khz(
         set,
         mv,
@@ -81,12 +105,9 @@ fn measure(system: &System, set: &ParamSet, mv: Move, law: &Law) -> Result<Row, 
     if let Some(f) = &tr.failure {
         return Err(format!("{} on {}: {f}", law.name, set.name));
     }
+    let name = format!("controllers_{}_{}_{}", set.key, mv.key, law.key);
     Ok(Row {
-        peak: tr.peak(),
-        settling: tr.settling_time(),
-        rms: tr.residual_rms(mv.duration),
-        voltage: tr.peak_voltage(),
-        saturated: tr.saturated_time(V_MAX),
+        figures: record(cx, name, &tr, mv)?,
         trace: tr,
     })
 }
@@ -130,7 +151,7 @@ pub(super) fn study(
          (f₁/3 … 2f₁), from the eigenvalues of the plant's exact discrete model (Φ, Γ, C at 1 ms, \
          `model::linear`) closed with the controller FMU's filter, identified from its impulse \
          response. Peak: max |ε|. 2 % settling: the last time |ε| exceeds 2 % of the run's own \
-         peak. Residual RMS: ε over [T, T + 2 s], T the move's end. Saturation: time at \
+         peak. Residual RMS: ε over [T, T + 2 s), T the move's end (definitions: docs/METRICS.md). Saturation: time at \
          |E| = {V_MAX} V. Stable: spectral radius of the sampled loop < 1, with no sample and \
          with one sample of loop delay (a master that exchanges values only after stepping \
          both).\n\n",
@@ -153,6 +174,7 @@ pub(super) fn study(
     // Per (set, move): (law, peak, residual RMS, settling), open loop first.
     let mut summary: Vec<Outcome> = Vec::new();
     let mut p_loops: Vec<PLoops> = Vec::new();
+    let mut rows = Vec::new();
     for set in sets.iter().rev() {
         let f1 = system.plant_f1(set)?;
         let set_laws = laws::laws(f1);
@@ -174,17 +196,18 @@ pub(super) fn study(
                 }
             }
             for mv in MOVES {
-                let r = measure(system, set, mv, law)?;
+                let r = measure(cx, system, set, mv, law)?;
+                let fig = &r.figures;
                 t.row(vec![
                     set.name.into(),
                     mv.name.into(),
                     law.name.clone(),
                     fmt(lm.zeta1, 3),
-                    fmt(us(r.peak), 1),
-                    fmt_opt(r.settling, 2, &format!("> {RUN_TIME}")),
-                    fmt(us(r.rms), 1),
-                    fmt(r.voltage, 0),
-                    fmt(r.saturated, 3),
+                    fmt(us(fig.peak_abs_strain), 1),
+                    fmt_opt(fig.settling_time_s, 2, &format!("> {RUN_TIME}")),
+                    fmt_opt(fig.residual_rms_strain.map(us), 1, "—"),
+                    fmt_opt(fig.max_voltage_v, 0, "—"),
+                    fmt_opt(fig.saturation_time_s, 3, "—"),
                     stable(lm.radius0),
                     stable(lm.radius1),
                 ]);
@@ -197,7 +220,7 @@ pub(super) fn study(
                         &[&r.trace.t[..n], &r.trace.strain[..n], &r.trace.voltage[..n]],
                     )?;
                     panel.series.push(Series::line(
-                        format!("{} (peak {:.0} µε)", law.name, us(r.peak)),
+                        format!("{} (peak {:.0} µε)", law.name, us(r.peak())),
                         xy(&r.trace.t, &r.trace.strain, 1e6, mv.duration + 2.0),
                         if i == 0 { GREY } else { PALETTE[i - 1] },
                     ));
@@ -206,11 +229,20 @@ pub(super) fn study(
                     set.name.to_string(),
                     mv.name,
                     law.name.clone(),
-                    r.peak,
-                    r.rms,
-                    r.settling,
+                    r.peak(),
+                    r.rms(),
+                    r.figures.settling_time_s,
                     lm.radius0 < 1.0,
                 ));
+                rows.push(ControllerRow {
+                    set: set.name.into(),
+                    motion: mv.name.into(),
+                    law: law.name.clone(),
+                    zeta1: lm.zeta1,
+                    radius_delay0: lm.radius0,
+                    radius_delay1: lm.radius1,
+                    run: r.figures,
+                });
             }
         }
         panels.push(panel);
@@ -281,7 +313,13 @@ pub(super) fn study(
         verdict.join("; "),
         p_story.join(". ")
     );
-    authority(cx, system, sets, started)
+    let authority = authority(cx, system, sets, started)?;
+    cx.results.study7 = Some(ControllerResults {
+        run_time_s: RUN_TIME,
+        rows,
+        authority,
+    });
+    Ok(())
 }
 
 /// How the PPF gain follows the authority factor s in the sweep.
@@ -315,8 +353,9 @@ fn authority(
     system: &System,
     sets: &[ParamSet],
     started: Instant,
-) -> Result<(), String> {
+) -> Result<Vec<AuthorityRow>, String> {
     let mv = MOVES[0];
+    let mut rows = Vec::new();
     let base = D1 * V_MAX;
     let _ = write!(
         cx.report,
@@ -367,18 +406,40 @@ fn authority(
                 SWEEP_TIME,
             ))
         };
-        let open = run(0.0, 0.0)?.peak();
+        let open_trace = run(0.0, 0.0)?;
+        let open =
+            record(cx, format!("authority_{}_open", set.key), &open_trace, mv)?.peak_abs_strain;
         for rule in [GainRule::Scaled, GainRule::Fixed] {
             let mut points = Vec::new();
             for s in AUTHORITY {
                 let law = laws::ppf(f1, rule.gain(s));
                 let lm = laws::loop_modes(system, set, &law, D1 * s, V_MAX, f1)?;
                 let tr = run(s, rule.gain(s))?;
+                let name = format!(
+                    "authority_{}_{}_s{s}",
+                    set.key,
+                    if rule == GainRule::Scaled {
+                        "scaled"
+                    } else {
+                        "fixed"
+                    }
+                );
+                let fig = record(cx, name, &tr, mv)?;
                 let cut = if tr.failure.is_some() {
                     f64::NAN
                 } else {
-                    (1.0 - tr.peak() / open) * 100.0
+                    (1.0 - fig.peak_abs_strain / open) * 100.0
                 };
+                rows.push(AuthorityRow {
+                    set: set.name.into(),
+                    rule: rule.name().into(),
+                    factor: s,
+                    authority_nm: s * base,
+                    cut_percent: cut,
+                    radius_delay0: lm.radius0,
+                    open_peak_abs_strain: open,
+                    run: fig,
+                });
                 t.row(vec![
                     set.name.into(),
                     rule.name().into(),
@@ -460,7 +521,7 @@ fn authority(
         cuts()[0],
         cuts()[1]
     );
-    Ok(())
+    Ok(rows)
 }
 
 #[cfg(test)]

@@ -32,7 +32,8 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<(), String> {
     let mut traces = Vec::new();
     let mut spectra = Vec::new();
     for set in sets {
-        let tr = sim::simulate(cx.fmu, set, 1, &pulse, None, FREE_TIME)?;
+        // The pulse's halves are whole steps long, so its mid-step value is its mean over the step.
+        let tr = sim::simulate(cx.fmu, set, 1, &|t| pulse(t + 0.5 * H), FREE_TIME)?;
         if let Some(f) = &tr.failure {
             return Err(format!("free vibration ({}): {f}", set.name));
         }

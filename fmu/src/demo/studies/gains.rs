@@ -1,12 +1,13 @@
 //! Study 5: peak strain and settling time against Kp, both drivers, the calibrated set's
 //! profile B.
 
-use super::control::{control_run, evaluate};
-use super::{paper, progress, us, Ctx, CONTROL_TIME, DRIVERS, V_MAX};
+use super::control::{control_run, evaluate, record};
+use super::{paper, progress, us, Ctx, CONTROL_TIME, DRIVERS};
 use crate::demo::output::{fmt, Table};
 use crate::demo::plot::{Panel, Reference, Series, GREY, PALETTE};
-use crate::demo::signal;
-use crate::demo::sim::{Control, ParamSet};
+use crate::demo::results::GainResults;
+use crate::demo::sim::ParamSet;
+use crate::demo::system::System;
 use plotters::prelude::SeriesLabelPosition;
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -18,14 +19,15 @@ const KP_STEPS: u32 = 30;
 
 pub(super) fn study(
     cx: &mut Ctx,
+    system: &System,
     set: &ParamSet,
     t_move: f64,
     started: Instant,
 ) -> Result<(), String> {
     let kps: Vec<f64> = (0..=KP_STEPS).map(|i| KP_STEP * f64::from(i)).collect();
     let kp_max = KP_STEP * f64::from(KP_STEPS);
-    let unc = control_run(cx.fmu, set, t_move, None)?;
-    let unc_peak = signal::signed_peak(&unc.strain);
+    let unc = control_run(system, set, t_move, None)?;
+    let unc_peak = run_metrics::signed_peak(&unc.strain);
     let mut cols: Vec<Vec<f64>> = vec![kps.clone()];
     let mut panels = vec![
         Panel::new(
@@ -41,16 +43,28 @@ pub(super) fn study(
     ];
     let mut best = Vec::new();
     let mut all_peaks: Vec<Vec<f64>> = Vec::new();
+    let mut results = GainResults {
+        kp_nm: kps.clone(),
+        peak_abs_strain: Vec::new(),
+        settling_time_s: Vec::new(),
+        runs: Vec::new(),
+    };
     for (j, d) in DRIVERS.iter().enumerate() {
         let mut peaks = Vec::new();
         let mut settle = Vec::new();
+        let (mut json_peaks, mut json_settle) = (Vec::new(), Vec::new());
         for (i, &kp) in kps.iter().enumerate() {
-            let control = (kp > 0.0).then_some(Control {
-                kp,
-                v_min: d.v_min,
-                v_max: V_MAX,
-            });
-            let r = evaluate(control_run(cx.fmu, set, t_move, control)?, unc_peak);
+            let control = (kp > 0.0).then_some((*d, kp));
+            let r = evaluate(control_run(system, set, t_move, control)?, unc_peak, kp);
+            json_peaks
+                .push((r.trace.failure.is_none()).then(|| run_metrics::peak(&r.trace.strain)));
+            json_settle.push(r.settling);
+            if i % 5 == 0 {
+                let name = format!("gains_{}_kp{kp}", d.key);
+                results
+                    .runs
+                    .push((d.key.into(), kp, record(cx, name, &r, t_move, unc_peak)?));
+            }
             peaks.push(if r.trace.failure.is_some() {
                 f64::NAN
             } else {
@@ -72,6 +86,8 @@ pub(super) fn study(
                 .map(|(i, &x)| (kps[i], x))
         };
         best.push((d.name, argmin(&peaks), argmin(&settle)));
+        results.peak_abs_strain.push((d.key.into(), json_peaks));
+        results.settling_time_s.push((d.key.into(), json_settle));
         panels[0].series.push(Series::line(
             d.name,
             kps.iter().copied().zip(peaks.iter().copied()).collect(),
@@ -110,6 +126,7 @@ pub(super) fn study(
     panels[0].legend = SeriesLabelPosition::UpperRight;
     panels[1].y_range = Some((0.0, CONTROL_TIME));
     cx.plot("gain_study.png", &panels, 1100, 900)?;
+    cx.results.study5 = Some(results);
     let refs: Vec<&[f64]> = cols.iter().map(|c| c.as_slice()).collect();
     cx.csv(
         "gain_study.csv",

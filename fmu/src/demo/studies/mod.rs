@@ -21,6 +21,7 @@ mod paper_numbers;
 
 use super::output::{transpose, write_csv, Table};
 use super::plot::{self, Panel};
+use super::results::Results;
 use super::system::System;
 use crate::importer::Fmu;
 use std::fmt::Write as _;
@@ -72,6 +73,8 @@ struct Ctx<'a> {
     out: &'a Path,
     report: String,
     summary: String,
+    /// What `results.json` gets.
+    results: Results,
 }
 
 impl Ctx<'_> {
@@ -117,7 +120,9 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
         out,
         report: String::new(),
         summary: String::new(),
+        results: Results::new(),
     };
+    cx.results.profiles = moves::profile_samples()?;
     let _ = write!(
         cx.report,
         "# FlexibleLinkPiezo: the paper's studies through the FMU\n\n\
@@ -142,26 +147,29 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
     free_vibration::study(&mut cx, &sets)?;
     progress("study 3: the 90° move (profile B by bisection)", started);
     let fast = moves::study(&mut cx, &sets)?;
-    progress("study 4: P control", started);
-    control::study(&mut cx, &sets, &fast, started)?;
-    progress("study 5: gain study", started);
-    gains::study(&mut cx, primary, fast[CALIBRATED], started)?;
+    // Studies 4, 5, 7 and 8 close their loops through the controller and motion FMUs.
+    let beside = fmu_path.parent().unwrap_or(Path::new("."));
+    let system = System::open(fmu, beside);
+    if let Ok(system) = &system {
+        progress("study 4: P control", started);
+        control::study(&mut cx, system, &sets, &fast, started)?;
+        progress("study 5: gain study", started);
+        gains::study(&mut cx, system, primary, fast[CALIBRATED], started)?;
+    }
     progress("study 6: Campbell diagram", started);
     campbell::study(&mut cx, primary, fast[CALIBRATED])?;
-    progress("study 7: controllers through the three FMUs", started);
-    let beside = fmu_path.parent().unwrap_or(Path::new("."));
-    match System::open(fmu, beside) {
+    match &system {
         Ok(system) => {
-            controllers::study(&mut cx, &system, &sets, started)?;
+            progress("study 7: controllers through the three FMUs", started);
+            controllers::study(&mut cx, system, &sets, started)?;
             progress("study 8: the paper's P-control cut", started);
-            paper_numbers::study(&mut cx, &system, &sets, &fast)?;
+            paper_numbers::study(&mut cx, system, &sets, &fast)?;
         }
         Err(e) => {
             let _ = write!(
                 cx.report,
-                "## 7. Which controller, and how much better\n\nNot run (nor study 8): the \
-                 controller and motion FMUs are not beside the plant's ({e}); `cargo fmu build` \
-                 packs all three.\n\n"
+                "## 4.–8. Control\n\nStudies 4, 5, 7 and 8 not run: the controller and motion \
+                 FMUs are not beside the plant's ({e}); `cargo fmu build` packs all three.\n\n"
             );
         }
     }
@@ -171,6 +179,7 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
         "---\nThe whole demo took {:.1} s. Re-running `cargo fmu demo` replaces this directory.\n",
         started.elapsed().as_secs_f64()
     );
+    cx.results.write(out)?;
     let path = out.join("report.md");
     std::fs::write(&path, &cx.report)
         .map_err(|e| format!("cannot write {}: {e}", path.display()))?;

@@ -4,10 +4,10 @@
 use super::{paper, us, xy, Ctx, CALIBRATED, TABLE1};
 use crate::demo::output::{fmt, Table};
 use crate::demo::plot::{Panel, Reference, Series, GREY, PALETTE};
-use crate::demo::signal;
-use crate::demo::sim::{self, ParamSet, Trace};
+use crate::demo::results::{MoveRow, MovesResults, ProfileSamples, RunFigures, RunInput};
+use crate::demo::sim::{self, ParamSet, Trace, H};
+use crate::demo::system::Move;
 use crate::importer::Fmu;
-use flexible_link_piezo::model::motion::CycloidalMove;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
@@ -16,21 +16,36 @@ const SCAN_FACTOR: f64 = 0.85;
 /// The bisection stops when the bracket of T is this narrow [s].
 const BISECTION_WIDTH: f64 = 1e-6;
 
-/// The cycloidal π/2 move of the given duration.
-pub(super) fn cycloidal(duration: f64) -> CycloidalMove {
-    CycloidalMove {
+/// The cycloidal π/2 move of the given duration, as the MotionProfile FMU runs it.
+pub(super) fn cycloidal(duration: f64) -> Move {
+    Move {
+        key: "cycloidal",
+        name: "cycloidal π/2",
+        profile: 1,
         angle: paper::MOVE_ANGLE,
         duration,
     }
 }
 
+/// An open-loop run of `model` on the cycloidal move of duration `t_move`, θ̈ held at its exact
+/// mean over each step (the motion crate's closed form, as the MotionProfile FMU gives it).
+fn move_run(
+    fmu: &Fmu,
+    set: &ParamSet,
+    model: i32,
+    t_move: f64,
+    t_max: f64,
+) -> Result<Trace, String> {
+    let m = cycloidal(t_move).closed_form()?;
+    sim::simulate(fmu, set, model, &|t| m.average_acceleration(t, H), t_max)
+}
+
 /// Uncontrolled Model II move of duration `t_move`; the peak |strain| over the move and 1 s after.
 fn move_peak(fmu: &Fmu, set: &ParamSet, t_move: f64) -> Result<f64, String> {
-    let m = cycloidal(t_move);
-    let tr = sim::simulate(fmu, set, 2, &|t| m.acceleration(t), None, t_move + 1.0)?;
+    let tr = move_run(fmu, set, 2, t_move, t_move + 1.0)?;
     match tr.failure {
         Some(f) => Err(f),
-        None => Ok(tr.peak_abs()),
+        None => Ok(run_metrics::peak(&tr.strain)),
     }
 }
 
@@ -69,8 +84,7 @@ fn fast_move_duration(fmu: &Fmu, set: &ParamSet, target: f64) -> Result<(f64, us
 
 /// The move's histories for Models I and II.
 fn move_traces(fmu: &Fmu, set: &ParamSet, t_move: f64) -> Result<[Trace; 2], String> {
-    let m = cycloidal(t_move);
-    let run = |model| sim::simulate(fmu, set, model, &|t| m.acceleration(t), None, t_move + 3.0);
+    let run = |model| move_run(fmu, set, model, t_move, t_move + 3.0);
     Ok([run(1)?, run(2)?])
 }
 
@@ -87,7 +101,8 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
         cx.report,
         "## 3. The 90° move\n\n\
          The motor turns Θ = π/2 with a cycloidal profile θ̈(t) = (2πΘ/T²) sin(2πt/T) for \
-         0 ≤ t < T (θ̇ and θ̈ zero at both ends), held over each 1 ms step at its mid-step value.\n\n\
+         0 ≤ t < T (θ̇ and θ̈ zero at both ends), held over each 1 ms step at its exact mean over \
+         the step (the motion crate's closed form, as `MotionProfile.fmu` hands it out).\n\n\
          * **Profile A**: the paper's literal \"π/2 in {t_paper} s\", T = {t_paper} s.\n\
          * **Profile B**: a fast servo move whose T makes Model II's uncontrolled peak |ε| equal \
          the measured {measured} µε. Found through the FMU: from T = {t_paper} s, T is cut by factors of \
@@ -112,6 +127,14 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
         "paper [µε]",
     ]);
     let mut sign = 0.0;
+    let mut results = MovesResults {
+        profile_b_duration_s: sets
+            .iter()
+            .zip(&fast)
+            .map(|(s, &t)| (s.name.to_string(), t))
+            .collect(),
+        rows: Vec::new(),
+    };
     for (profile, durations) in [
         ("A", [paper::MOVE_TIME; 2]),
         ("B", [fast[TABLE1], fast[CALIBRATED]]),
@@ -119,10 +142,32 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
         let mut traces = Vec::new();
         for (k, set) in sets.iter().enumerate() {
             let tr = move_traces(cx.fmu, set, durations[k])?;
-            let peaks = [
-                signal::signed_peak(&tr[0].strain),
-                signal::signed_peak(&tr[1].strain),
-            ];
+            let [model1, model2] = [0, 1].map(|m| {
+                RunFigures::record(
+                    cx.out,
+                    RunInput {
+                        name: format!("move_{profile}_{}_model{}", set.key, m + 1),
+                        t: &tr[m].t,
+                        step: H,
+                        strain: &tr[m].strain,
+                        voltage: None,
+                        move_end: durations[k],
+                        reference: None,
+                        limit: None,
+                        failed: tr[m].failure.is_some(),
+                    },
+                )
+            });
+            let (model1, model2) = (model1?, model2?);
+            let peaks = [model1.signed_peak_strain, model2.signed_peak_strain];
+            results.rows.push(MoveRow {
+                profile: profile.into(),
+                set: set.name.into(),
+                duration_s: durations[k],
+                max_acceleration_rad_s2: 2.0 * PI * paper::MOVE_ANGLE / durations[k].powi(2),
+                model1,
+                model2,
+            });
             if profile == "B" && k == CALIBRATED {
                 sign = peaks[1].signum();
             }
@@ -223,6 +268,7 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
         "3. The 90° move, uncontrolled: signed peak gauge strain",
         &t,
     );
+    cx.results.study3 = Some(results);
     let _ = write!(
         cx.report,
         "Profile A is far too gentle to give the paper's strains: its peak acceleration is \
@@ -246,4 +292,44 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
         t_paper = paper::MOVE_TIME,
     );
     Ok(fast)
+}
+
+/// The motion crate's three shapes sampled across a move and beyond its ends, for the Python
+/// mirror's test (`flexlink_piezo.moves` against `motion_profile::Profile`).
+pub(super) fn profile_samples() -> Result<Vec<ProfileSamples>, String> {
+    use motion_profile::{Profile, Shape};
+    let (angle, duration, h) = (paper::MOVE_ANGLE, 0.3, H);
+    // Times from before the start to after the end, off the step grid, and the switch instants.
+    let mut t: Vec<f64> = (0..=70).map(|i| -0.01 + i as f64 * 0.00471).collect();
+    t.extend([0.0, 0.075, 0.15, 0.225, 0.3]);
+    let shapes = [
+        ("cycloidal", Shape::Cycloidal, None),
+        ("bang-bang", Shape::BangBang, None),
+        (
+            "trapezoidal",
+            Shape::Trapezoidal {
+                acceleration_fraction: 0.25,
+            },
+            Some(0.25),
+        ),
+    ];
+    shapes
+        .into_iter()
+        .map(|(name, shape, fraction)| {
+            let p = Profile::new(shape, angle, duration, 0.0)
+                .map_err(|e| format!("profile_samples ({name}): {e}"))?;
+            Ok(ProfileSamples {
+                shape: name,
+                acceleration_fraction: fraction,
+                angle,
+                duration_s: duration,
+                angle_rad: t.iter().map(|&s| p.angle_at(s)).collect(),
+                speed_rad_s: t.iter().map(|&s| p.speed_at(s)).collect(),
+                acceleration_rad_s2: t.iter().map(|&s| p.acceleration_at(s)).collect(),
+                mean_acceleration_rad_s2: t.iter().map(|&s| p.average_acceleration(s, h)).collect(),
+                mean_step_s: h,
+                t_s: t.clone(),
+            })
+        })
+        .collect()
 }
