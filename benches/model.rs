@@ -7,17 +7,16 @@
 #![allow(missing_docs)]
 
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion};
-use flexible_link_piezo::model::motion::CycloidalMove;
 use flexible_link_piezo::model::{FlexibleLink, Inputs, LinkState, Parameters};
+use motion_profile::{Profile, Shape};
 use std::f64::consts::FRAC_PI_2;
 
 /// The communication step of the run cases [s].
 const STEP: f64 = 1e-3;
-/// 90° in 0.3 s: 300 steps of 1 ms, every one of them accelerating.
-const MOVE: CycloidalMove = CycloidalMove {
-    angle: FRAC_PI_2,
-    duration: 0.3,
-};
+/// 90° in 0.3 s: 300 steps of 1 ms, every one of them accelerating (the motion crate's cycloid).
+fn cycloidal_move() -> Profile {
+    Profile::new(Shape::Cycloidal, FRAC_PI_2, 0.3, 0.0).expect("a valid move")
+}
 /// Gauge-to-voltage gain of the 30 s scenario's stand-in controller [V per unit strain]; the
 /// driver's ±150 V limit keeps the loop bounded whatever its sign does.
 const FEEDBACK_GAIN: f64 = -1e6;
@@ -102,9 +101,10 @@ fn steps(c: &mut Criterion) {
 /// driven from the gauge strain at the step's start. Returns the last strain.
 fn run(link: &mut FlexibleLink, steps: usize) -> f64 {
     let mut strain = 0.0;
+    let mv = cycloidal_move();
     for k in 0..steps {
         let inputs = Inputs {
-            motor_acceleration: MOVE.acceleration(k as f64 * STEP),
+            motor_acceleration: mv.acceleration_at(k as f64 * STEP),
             actuator_voltage: FEEDBACK_GAIN * strain,
             ..Inputs::default()
         };

@@ -3,6 +3,7 @@
 //! independent full-order Newmark integration.
 
 use flexible_link_piezo::model::*;
+use motion_profile::{Profile, Shape};
 use nalgebra::DVector;
 use std::f64::consts::FRAC_PI_2;
 use testkit::physics::{run, uniform_beam};
@@ -23,23 +24,49 @@ fn peak(xs: &[f64]) -> f64 {
     xs.iter().fold(0.0_f64, |m, x| m.max(x.abs()))
 }
 
+/// The cycloidal π/2 move of `duration` seconds (the motion crate's, as the MotionProfile FMU
+/// and the demo compute it).
+fn cycloidal(duration: f64) -> Profile {
+    Profile::new(Shape::Cycloidal, FRAC_PI_2, duration, 0.0).expect("a valid move")
+}
+
 /// The paper's literal move: π/2 in 2.05 s.
-const PAPER_MOVE: motion::CycloidalMove = motion::CycloidalMove {
-    angle: FRAC_PI_2,
-    duration: 2.05,
-};
+fn paper_move() -> Profile {
+    cycloidal(2.05)
+}
+
 /// A fast servo-like move that rings the link.
-const FAST_MOVE: motion::CycloidalMove = motion::CycloidalMove {
-    angle: FRAC_PI_2,
-    duration: 0.25,
-};
+fn fast_move() -> Profile {
+    cycloidal(0.25)
+}
+
+/// Kane, Ryan & Banerjee's spin-up (1987), θ̇(t) = (Ωs/T)(t − (T/2π) sin(2πt/T)) for t < T, then
+/// Ωs: not a rest-to-rest move, so not the motion crate's; only this file's spin-up test uses it.
+struct SpinUp {
+    /// Ωs [rad/s].
+    final_speed: f64,
+    /// T [s].
+    duration: f64,
+}
+
+impl SpinUp {
+    /// θ̈(t) = (Ωs/T)(1 − cos(2πt/T)) for 0 ≤ t < T, else 0.
+    fn acceleration(&self, t: f64) -> f64 {
+        if (0.0..self.duration).contains(&t) {
+            self.final_speed / self.duration
+                * (1.0 - (2.0 * std::f64::consts::PI * t / self.duration).cos())
+        } else {
+            0.0
+        }
+    }
+}
 
 /// 30 s of a move, θ̈ sampled every 10 ms and held: advancing in 10 ms steps or in 0.1 ms steps
 /// gives the same strains at the 10 ms points within 1e-6 of the peak.
 #[test]
 fn result_does_not_depend_on_how_an_interval_is_cut() {
-    for mv in [PAPER_MOVE, FAST_MOVE] {
-        let held = |t: f64| mv.acceleration((t / 0.01 + 1e-9).floor() * 0.01);
+    for mv in [paper_move(), fast_move()] {
+        let held = |t: f64| mv.acceleration_at((t / 0.01 + 1e-9).floor() * 0.01);
         let p = Parameters::model_ii();
         let coarse = run(
             &mut FlexibleLink::new(&p).unwrap(),
@@ -63,13 +90,13 @@ fn result_does_not_depend_on_how_an_interval_is_cut() {
             .fold(0.0, f64::max);
         eprintln!(
             "T = {}: coarse vs fine {:e} of peak",
-            mv.duration,
+            mv.duration(),
             worst / scale
         );
         assert!(
             worst < 1e-6 * scale,
             "T = {}: {worst:e} of peak {scale:e}",
-            mv.duration
+            mv.duration()
         );
     }
 }
@@ -188,9 +215,10 @@ fn newmark_difference(h: f64) -> f64 {
     // the actuator joins in after the move, so both load paths are compared
     let voltage = |t: f64| if t > 0.3 { 50.0 } else { 0.0 };
     let (mut modal, mut full) = (Vec::new(), Vec::new());
+    let fast = fast_move();
     for k in 0..steps {
         let t = k as f64 * h;
-        let accel = FAST_MOVE.acceleration(t);
+        let accel = fast.acceleration_at(t);
         let moment = p.piezo_constant * voltage(t);
         let inputs = Inputs {
             motor_acceleration: accel,
@@ -238,7 +266,7 @@ fn modal_and_full_order_newmark_agree() {
 fn spin_up_beyond_the_first_frequency_needs_stiffening() {
     let s = kane_beam(10.0);
     let beam = uniform_beam(&s, 10);
-    let spin = motion::SpinUp {
+    let spin = SpinUp {
         final_speed: 4.0,
         duration: 15.0,
     };
@@ -302,7 +330,7 @@ fn move_strain_converges_under_mesh_refinement() {
                 &mut link,
                 1e-3,
                 600,
-                |t| FAST_MOVE.acceleration(t),
+                |t| fast_move().acceleration_at(t),
                 |_| 0.0,
             ))
         })

@@ -6,10 +6,10 @@
 //! The FMU is (re)built first with `cargo run --release -p fmu -- build`, so the test never runs
 //! a stale archive; set `FLEXIBLE_LINK_PIEZO_FMU` to test a given `.fmu` instead.
 
-use flexible_link_piezo::model::motion::CycloidalMove;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
+use motion_profile::{Profile, Shape};
 use std::io::{Read, Write};
 use std::sync::Mutex;
 use testkit::packed::{packed_fmu, workspace_dir};
@@ -21,11 +21,10 @@ const MOVE_TIME: f64 = 0.5; // s
 const THETA_F: f64 = std::f64::consts::FRAC_PI_2;
 const SIM_TIME: f64 = 1.0; // the move, then as long again of free vibration
 
-/// The cycloidal move: it takes the motor from rest through θf back to rest.
-const MOVE: CycloidalMove = CycloidalMove {
-    angle: THETA_F,
-    duration: MOVE_TIME,
-};
+/// The cycloidal move: it takes the motor from rest through θf back to rest (the motion crate's).
+fn cycloidal_move() -> Profile {
+    Profile::new(Shape::Cycloidal, THETA_F, MOVE_TIME, 0.0).expect("a valid move")
+}
 
 /// What one run of the 90° move gives.
 struct Run {
@@ -85,10 +84,11 @@ fn run_move(import: &Fmi2Import, kp: f64) -> Run {
         residual_abs_strain: 0.0,
     };
     let mut eps = get_real(&mut inst, strain);
+    let mv = cycloidal_move();
     for n in 0..steps {
         let t = n as f64 * H; // never accumulated
                               // The acceleration at the middle of the step, held over it.
-        inst.set_real(&[acc], &[MOVE.acceleration(t + 0.5 * H)])
+        inst.set_real(&[acc], &[mv.acceleration_at(t + 0.5 * H)])
             .expect("fmi2SetReal");
         let e = kp / D1 * eps;
         inst.set_real(&[volt], &[e]).expect("fmi2SetReal");

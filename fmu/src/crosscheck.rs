@@ -20,8 +20,8 @@
 //! point), so importers that resolve a jump differently (left or right value) still agree.
 
 use crate::importer::{Fmu, Instance};
-use flexible_link_piezo::model::motion::CycloidalMove;
 use fmi2_description::ModelDescription;
+use motion_profile::{Profile, Shape};
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -54,12 +54,10 @@ const MOTOR_ACCELERATION: &str = "motor_acceleration";
 const ACTUATOR_VOLTAGE: &str = "actuator_voltage";
 
 fn motor_acceleration(t: f64) -> f64 {
-    // The profile only (the library's motion helper, as the demo uses it), not the model.
-    CycloidalMove {
-        angle: MOVE_ANGLE,
-        duration: MOVE_TIME,
-    }
-    .acceleration(t)
+    // The profile only (the motion crate's closed form, as the demo uses it), not the model.
+    Profile::new(Shape::Cycloidal, MOVE_ANGLE, MOVE_TIME, 0.0)
+        .expect("motor_acceleration: MOVE_ANGLE and MOVE_TIME make a valid move")
+        .acceleration_at(t)
 }
 
 fn actuator_voltage(t: f64) -> f64 {

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from .control import PController
 from .metrics import METRICS, metrics
-from .moves import BangBangMove, CycloidalMove, make_move
+from .moves import BangBangMove, CycloidalMove, TrapezoidalMove, make_move
 from .plant import COLUMNS, Plant, PlantInstance, SimulationError, default_fmu
 from .scenario import SCENARIO_KEYS, Scenario
 from .sweep import grid_points, run_points, sweep, sweep_serial
@@ -30,6 +30,7 @@ __all__ = [
     "SCENARIO_KEYS",
     "Scenario",
     "SimulationError",
+    "TrapezoidalMove",
     "default_fmu",
     "default_ssp",
     "grid_points",

@@ -13,7 +13,6 @@ pub mod linear;
 pub mod link;
 pub mod mesh;
 pub mod modes;
-pub mod motion;
 pub mod newmark;
 pub mod params;
 pub mod propagator;
