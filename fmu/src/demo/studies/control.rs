@@ -375,7 +375,8 @@ pub(super) fn study(
         cx.report,
         "![control overview](control_overview.png)\n\n\
          One plot per case: {}. CSV: `control_*.csv` (the first {SHOWN_AFTER_MOVE} s after the \
-         move; the settling times use the whole {CONTROL_TIME} s run).\n\n",
+         move, the voltage in a row the one held from that row's t for 1 ms; the settling times \
+         use the whole {CONTROL_TIME} s run, whose traces and figures are in `results.json`).\n\n",
         DRIVERS
             .iter()
             .flat_map(|d| {
