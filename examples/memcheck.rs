@@ -1,100 +1,90 @@
 //! Memory checks of the FMI layer, run by scripts/memcheck.sh (under valgrind for the first two).
 //!
-//!   memcheck cycles N [MODEL]   N × instantiate, set up, initialise, 10 steps, get a state
-//!                               (left for fmi2FreeInstance to free), terminate, free
-//!   memcheck states N [MODEL]   N × get, set, size, serialize, deserialize, set, free (2 states)
-//!   memcheck longrun SECONDS    SECONDS of simulated time at 1 ms steps; RSS from
-//!                               /proc/self/statm every simulated 5 minutes
+//!   memcheck list                  the model identifier of every FMU the workspace declares
+//!   memcheck cycles N FMU          N × instantiate, set up, initialise, 10 steps, get a state
+//!                                  (left for fmi2FreeInstance to free), terminate, free
+//!   memcheck states N FMU          N × get, set, size, serialize, deserialize, set, free
+//!                                  (2 states)
+//!   memcheck longrun SECONDS       the plant: SECONDS of simulated time at 1 ms steps; RSS
+//!                                  from /proc/self/statm every simulated 5 minutes
 //!
-//! MODEL is 1 (Model I) or 2 (Model II, the default). Exits non-zero on any non-OK status, and
-//! `longrun` also when RSS grows by more than 1 MiB between its first and last sample.
+//! `cycles` and `states` load FMU (a model identifier from `list`) from its packed archive, the
+//! shared library a master would load (`FMU_ARCHIVE_DIR`, else target/fmu, which
+//! `cargo fmu build` writes; this program does not pack), through the one in-process master of
+//! `fmi2_conformance`, with the FMU's default step size and start values, its Real inputs
+//! following the suite's slow sines. `longrun` links the plant. Exits non-zero on any non-OK
+//! status, and `longrun` also when RSS grows by more than 1 MiB between its first and last
+//! sample.
 
-use std::ptr::null_mut;
+use std::path::PathBuf;
+use std::sync::OnceLock;
 
-use flexible_link_piezo::*;
+use flexible_link_piezo::vr;
 use fmi_sys::fmi2::*;
-use testkit::{Fmu, OK};
+use testkit::conformance::{cases::drive, packed, Fmu as Instance, Subject, OK};
+use testkit::Fmu;
 
-fn check(s: fmi2Status, what: &str, f: &Fmu) {
+fn check(s: fmi2Status, what: &str, f: &Instance) {
     if s != OK {
         eprintln!("memcheck: {what} returned {s}: {:?}", f.messages());
         std::process::exit(2);
     }
 }
 
-fn instance(model: i32) -> Fmu {
-    let f = Fmu::new();
-    check(f.set_integer(vr::MODEL, model), "fmi2SetInteger(model)", &f);
-    f.init();
-    f
+/// The FMU `id` from its packed archive, loaded once into a static: the library and the table
+/// of its functions stay reachable to the end, so valgrind reports only what the FMU leaks.
+fn subject(id: &str) -> &'static Subject {
+    static FMU: OnceLock<Subject> = OnceLock::new();
+    FMU.get_or_init(|| {
+        let dir = std::env::var_os("FMU_ARCHIVE_DIR")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| packed::target_dir().join("fmu"));
+        Subject::load(id, &dir.join(format!("{id}.fmu"))).unwrap_or_else(|e| {
+            eprintln!("memcheck: {e} (pack the FMUs first: cargo fmu build)");
+            std::process::exit(2)
+        })
+    })
 }
 
-fn cycles(n: usize, model: i32) {
-    for k in 0..n {
-        let f = instance(model);
-        for i in 0..10 {
-            let t = i as f64 * 1e-3;
-            check(
-                f.set_real(vr::MOTOR_ACCELERATION, 10.0 * ((k + i) % 7) as f64 - 30.0),
-                "fmi2SetReal",
-                &f,
-            );
-            check(f.step(t, 1e-3), "fmi2DoStep", &f);
-            f.get_real(vr::STRAIN);
-        }
+fn cycles(n: usize, s: &Subject) {
+    for _ in 0..n {
+        let f = s.initialized("cycle");
+        drive(s, &f, 0, 10, 1.0);
         // A state the master never frees: fmi2FreeInstance must free it.
-        let mut s: fmi2FMUstate = null_mut();
+        let _ = f.get_state();
+        let api = s.api;
+        // SAFETY: a live instance.
         check(
-            unsafe { fmi2GetFMUstate(f.c, &mut s) },
-            "fmi2GetFMUstate",
+            unsafe { api.fmi2Terminate.expect("fmi2Terminate")(f.c) },
+            "fmi2Terminate",
             &f,
         );
-        check(unsafe { fmi2Terminate(f.c) }, "fmi2Terminate", &f);
         drop(f); // fmi2FreeInstance
     }
-    println!("cycles: {n} instantiate/initialise/step/free cycles of model {model}: all OK");
+    println!("cycles: {n} instantiate/initialise/step/free cycles of {}: all OK", s.id);
 }
 
-fn states(n: usize, model: i32) {
-    let f = instance(model);
-    let mut bytes = Vec::new();
+fn states(n: usize, s: &Subject) {
+    let api = s.api;
+    let f = s.initialized("states");
     for k in 0..n {
-        let t = k as f64 * 1e-3;
-        let a = 20.0 * (2.0 * std::f64::consts::PI * t).sin();
-        check(f.set_real(vr::MOTOR_ACCELERATION, a), "fmi2SetReal", &f);
-        check(f.step(t, 1e-3), "fmi2DoStep", &f);
-        unsafe {
-            let mut s: fmi2FMUstate = null_mut();
-            check(fmi2GetFMUstate(f.c, &mut s), "fmi2GetFMUstate", &f);
-            check(fmi2SetFMUstate(f.c, s), "fmi2SetFMUstate", &f);
-            let mut size = 0;
-            check(
-                fmi2SerializedFMUstateSize(f.c, s, &mut size),
-                "fmi2SerializedFMUstateSize",
-                &f,
-            );
-            bytes.resize(size, 0);
-            check(
-                fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr().cast(), size),
-                "fmi2SerializeFMUstate",
-                &f,
-            );
-            let mut d: fmi2FMUstate = null_mut();
-            check(
-                fmi2DeSerializeFMUstate(f.c, bytes.as_ptr().cast(), size, &mut d),
-                "fmi2DeSerializeFMUstate",
-                &f,
-            );
-            check(fmi2SetFMUstate(f.c, d), "fmi2SetFMUstate", &f);
-            // Every other round, get into the existing state rather than a new one.
-            if k % 2 == 0 {
-                check(fmi2GetFMUstate(f.c, &mut d), "fmi2GetFMUstate (reuse)", &f);
-            }
-            check(fmi2FreeFMUstate(f.c, &mut s), "fmi2FreeFMUstate", &f);
-            check(fmi2FreeFMUstate(f.c, &mut d), "fmi2FreeFMUstate", &f);
+        drive(s, &f, k, 1, 1.0);
+        let st = f.get_state();
+        check(f.set_state(st), "fmi2SetFMUstate", &f);
+        let bytes = f.serialize(st);
+        let (status, mut d) = f.deserialize(&bytes);
+        check(status, "fmi2DeSerializeFMUstate", &f);
+        check(f.set_state(d), "fmi2SetFMUstate", &f);
+        // Every other round, get into the existing state rather than a new one.
+        if k % 2 == 0 {
+            // SAFETY: an existing state of this instance.
+            let status = unsafe { api.fmi2GetFMUstate.expect("fmi2GetFMUstate")(f.c, &mut d) };
+            check(status, "fmi2GetFMUstate (reuse)", &f);
         }
+        f.free_state(st);
+        f.free_state(d);
     }
-    println!("states: {n} get/set/serialize/deserialize round trips of model {model}: all OK");
+    println!("states: {n} get/set/serialize/deserialize round trips of {}: all OK", s.id);
 }
 
 /// Resident set size [KiB] from /proc/self/statm (second field, in pages).
@@ -112,7 +102,7 @@ extern "C" {
 }
 
 fn longrun(seconds: f64) {
-    let f = instance(2);
+    let f = Fmu::initialized();
     let h = 1e-3;
     let steps = (seconds / h).round() as u64;
     let every = (300.0 / h).round() as u64; // 5 simulated minutes
@@ -160,12 +150,18 @@ fn main() {
         args.get(i)
             .map_or(default, |s| s.parse().expect("a number"))
     };
+    let fmu = || subject(args.get(2).map_or("FlexibleLinkPiezo", String::as_str));
     match args.first().map(String::as_str) {
-        Some("cycles") => cycles(num(1, 10000.0) as usize, num(2, 2.0) as i32),
-        Some("states") => states(num(1, 10000.0) as usize, num(2, 2.0) as i32),
+        Some("list") => {
+            for p in packed::workspace_fmus() {
+                println!("{}", p.model_identifier());
+            }
+        }
+        Some("cycles") => cycles(num(1, 10000.0) as usize, fmu()),
+        Some("states") => states(num(1, 10000.0) as usize, fmu()),
         Some("longrun") => longrun(num(1, 3600.0)),
         _ => {
-            eprintln!("usage: memcheck cycles N [MODEL] | states N [MODEL] | longrun SECONDS");
+            eprintln!("usage: memcheck list | cycles N FMU | states N FMU | longrun SECONDS");
             std::process::exit(64);
         }
     }

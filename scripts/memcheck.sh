@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
-# Memory checks of the FMU's FMI layer (examples/memcheck.rs, release build):
-#   1. instantiate/initialise/step/free cycles under valgrind: zero definite (and indirect,
-#      possible) leaks and no memory errors;
+# Memory checks of the FMI layer of every FMU the workspace declares (examples/memcheck.rs,
+# release build; `memcheck list` names them, from [package.metadata.fmu]):
+#   1. instantiate/initialise/step/free cycles under valgrind, each FMU loaded from its packed
+#      archive's shared library (the .so a master loads, packed first with `cargo fmu build`):
+#      zero definite (and indirect, possible) leaks and no memory errors;
 #   2. get/set/serialize/deserialize FMU-state round trips under valgrind, likewise;
-#   3. a long simulated run at 1 ms steps, natively, printing RSS (/proc/self/statm) every
-#      simulated 5 minutes; it fails if RSS grows by more than 1 MiB after the first sample.
+#   3. a long simulated run of the plant at 1 ms steps, natively, printing RSS
+#      (/proc/self/statm) every simulated 5 minutes; it fails if RSS grows by more than 1 MiB
+#      after the first sample.
 #
-#   bash scripts/memcheck.sh            full: 10 000 cycles of Model II, 10 000 round trips,
-#                                       1 hour simulated (3.6 M steps); ~3 min (134 s + 6 s
-#                                       under valgrind, 25 s run) on an idle 2-core machine
-#   bash scripts/memcheck.sh --quick    CI: the same but the cycles use Model I (12 DOFs
-#                                       instead of 44: 22 s under valgrind); ~1 min
+#   bash scripts/memcheck.sh            full: 10 000 cycles and 10 000 round trips per FMU,
+#                                       1 hour simulated (3.6 M steps)
+#   bash scripts/memcheck.sh --quick    CI: 1 000 cycles and 2 000 round trips per FMU, the
+#                                       same hour
 #
 # Exits non-zero on any leak, memory error, failed FMI call or growing RSS.
 set -euo pipefail
@@ -24,15 +26,17 @@ if ! command -v valgrind >/dev/null 2>&1; then
 fi
 
 if [[ "${1:-}" == "--quick" ]]; then
-    cycles=10000 cycle_model=1 trips=10000 seconds=3600
+    cycles=1000 trips=2000 seconds=3600
 else
-    cycles=10000 cycle_model=2 trips=10000 seconds=3600
+    cycles=10000 trips=10000 seconds=3600
 fi
 
 # --workspace: the features `cargo test --workspace --release` resolved, so the example reuses
 # that build instead of recompiling the crates whose features a root-only build differs in.
 cargo build --release --quiet --workspace --example memcheck
+cargo run --release --quiet -p fmu -- build >/dev/null
 bin=target/release/examples/memcheck
+export FMU_ARCHIVE_DIR="$PWD/target/fmu"
 
 leakcheck() {
     local log
@@ -52,8 +56,11 @@ leakcheck() {
     rm -f "$log"
 }
 
-leakcheck cycles "$cycles" "$cycle_model"
-leakcheck states "$trips" 2
+mapfile -t fmus < <("$bin" list)
+for fmu in "${fmus[@]}"; do
+    leakcheck cycles "$cycles" "$fmu"
+    leakcheck states "$trips" "$fmu"
+done
 start=$SECONDS
 "$bin" longrun "$seconds"
 say "long run: $((SECONDS - start)) s wall"

@@ -1,181 +1,20 @@
-//! Every misuse a master can commit gives fmi2Error and a logged message naming the problem.
+//! Misuse of the plant a master can commit gives fmi2Error and a logged message naming the
+//! problem. What every FMU must refuse alike (calls in the wrong phase, a NULL component, NULL
+//! arrays, unknown references and wrong types, non-finite and out-of-range values, fixed
+//! parameters after initialisation) is the conformance suite's: crates/fmi2-conformance, run on
+//! every packed FMU by its tests/every_fmu.rs.
 
-use std::ptr::{null, null_mut};
+use std::ptr::null;
 
 use flexible_link_piezo::*;
 use fmi_sys::fmi2::*;
 use testkit::*;
 
+/// The plant's tunable parameters act at once after initialisation (that fixed ones are refused
+/// and tunable ones accepted is the conformance suite's, for every FMU).
 #[test]
-fn calls_in_the_wrong_state_are_refused() {
-    let f = Fmu::new();
-    f.expect_error(f.step(0.0, 1e-3), &["fmi2DoStep", "Instantiated"]);
-    let (s, _) = f.try_get_real(vr::STRAIN);
-    f.expect_error(s, &["fmi2GetReal", "Instantiated"]);
-    f.expect_error(
-        unsafe { fmi2ExitInitializationMode(f.c) },
-        &["Instantiated"],
-    );
-    f.expect_error(unsafe { fmi2Terminate(f.c) }, &["fmi2Terminate"]);
-    unsafe { assert_eq!(fmi2EnterInitializationMode(f.c), OK) };
-    f.expect_error(
-        unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) },
-        &["fmi2SetupExperiment", "InitializationMode"],
-    );
-    unsafe { assert_eq!(fmi2ExitInitializationMode(f.c), OK) };
-    f.expect_error(
-        unsafe { fmi2EnterInitializationMode(f.c) },
-        &["StepComplete"],
-    );
-    unsafe { assert_eq!(fmi2Terminate(f.c), OK) };
-    f.expect_error(f.step(0.0, 1e-3), &["fmi2DoStep", "Terminated"]);
-    f.expect_error(f.set_real(vr::ACTUATOR_VOLTAGE, 1.0), &["Terminated"]);
-    // Reading results after termination is allowed.
-    f.get_real(vr::STRAIN);
-}
-
-#[test]
-fn a_null_component_is_refused_by_every_function() {
-    let c = null_mut();
-    let mut x = 0.0;
-    let mut i = 0;
-    let mut s = null_mut();
-    let mut n = 0usize;
-    let mut st = OK;
-    unsafe {
-        assert_eq!(fmi2SetDebugLogging(c, 1, 0, null()), ERROR);
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), ERROR);
-        assert_eq!(fmi2EnterInitializationMode(c), ERROR);
-        assert_eq!(fmi2ExitInitializationMode(c), ERROR);
-        assert_eq!(fmi2Terminate(c), ERROR);
-        assert_eq!(fmi2Reset(c), ERROR);
-        assert_eq!(fmi2GetReal(c, &0, 1, &mut x), ERROR);
-        assert_eq!(fmi2GetInteger(c, &0, 1, &mut i), ERROR);
-        assert_eq!(fmi2GetBoolean(c, &0, 1, &mut i), ERROR);
-        assert_eq!(fmi2GetString(c, &0, 1, &mut null()), ERROR);
-        assert_eq!(fmi2SetReal(c, &0, 1, &x), ERROR);
-        assert_eq!(fmi2SetInteger(c, &0, 1, &i), ERROR);
-        assert_eq!(fmi2SetBoolean(c, &0, 1, &i), ERROR);
-        assert_eq!(fmi2SetString(c, &0, 1, &null()), ERROR);
-        assert_eq!(fmi2GetFMUstate(c, &mut s), ERROR);
-        assert_eq!(fmi2SetFMUstate(c, s), ERROR);
-        assert_eq!(fmi2FreeFMUstate(c, &mut s), ERROR);
-        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), ERROR);
-        assert_eq!(fmi2SerializeFMUstate(c, s, null_mut(), 0), ERROR);
-        assert_eq!(fmi2DeSerializeFMUstate(c, null(), 0, &mut s), ERROR);
-        assert_eq!(
-            fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut()),
-            ERROR
-        );
-        assert_eq!(fmi2SetRealInputDerivatives(c, &0, 1, &1, &x), ERROR);
-        assert_eq!(fmi2GetRealOutputDerivatives(c, &0, 1, &1, &mut x), ERROR);
-        assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), ERROR);
-        assert_eq!(fmi2CancelStep(c), ERROR);
-        assert_eq!(fmi2GetStatus(c, 0, &mut st), ERROR);
-        assert_eq!(fmi2GetRealStatus(c, 2, &mut x), ERROR);
-        assert_eq!(fmi2GetIntegerStatus(c, 0, &mut i), ERROR);
-        assert_eq!(fmi2GetBooleanStatus(c, 3, &mut i), ERROR);
-        assert_eq!(fmi2GetStringStatus(c, 1, &mut null()), ERROR);
-        fmi2FreeInstance(c); // must simply return
-    }
-}
-
-#[test]
-fn null_arrays_with_elements_are_refused() {
+fn tunable_parameters_retune_the_actuator() {
     let f = Fmu::initialized();
-    let mut x = 0.0;
-    let r = vr::STRAIN;
-    f.expect_error(
-        unsafe { fmi2GetReal(f.c, null(), 1, &mut x) },
-        &["vr[]", "NULL"],
-    );
-    f.expect_error(
-        unsafe { fmi2GetReal(f.c, &r, 1, null_mut()) },
-        &["value[]", "NULL"],
-    );
-    f.expect_error(
-        unsafe { fmi2SetReal(f.c, &vr::ACTUATOR_VOLTAGE, 2, null()) },
-        &["value[]", "NULL", "2"],
-    );
-    f.expect_error(
-        unsafe { fmi2SetRealInputDerivatives(f.c, &vr::ACTUATOR_VOLTAGE, 1, null(), &x) },
-        &["order[]", "NULL"],
-    );
-    // Zero elements with null arrays is a valid (empty) call.
-    assert_eq!(unsafe { fmi2GetReal(f.c, null(), 0, null_mut()) }, OK);
-    assert_eq!(unsafe { fmi2SetInteger(f.c, null(), 0, null()) }, OK);
-}
-
-#[test]
-fn unknown_value_references_and_wrong_types_are_refused() {
-    let f = Fmu::initialized();
-    let (s, _) = f.try_get_real(999);
-    f.expect_error(s, &["unknown value reference 999"]);
-    f.expect_error(f.set_real(5, 1.0), &["unknown value reference 5"]);
-    let (s, _) = f.try_get_real(vr::MODEL);
-    f.expect_error(s, &["model", "Integer"]);
-    let mut b = 0;
-    f.expect_error(
-        unsafe { fmi2GetBoolean(f.c, &vr::STRAIN, 1, &mut b) },
-        &["strain", "Real", "Boolean"],
-    );
-    let mut p = null();
-    f.expect_error(
-        unsafe { fmi2GetString(f.c, &vr::STRAIN, 1, &mut p) },
-        &["strain", "not a String"],
-    );
-}
-
-#[test]
-fn non_finite_reals_are_refused_and_change_nothing() {
-    let f = Fmu::new();
-    f.expect_error(
-        f.set_real(vr::LINK_LENGTH, f64::NAN),
-        &["link_length", "NaN"],
-    );
-    f.expect_error(
-        f.set_real(vr::MOTOR_ACCELERATION, f64::INFINITY),
-        &["motor_acceleration", "inf"],
-    );
-    // All-or-nothing: the valid first value of a refused call is not taken either.
-    let vrs = [vr::LINK_LENGTH, vr::LINK_AREA];
-    let xs = [0.5, f64::NEG_INFINITY];
-    f.expect_error(
-        unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, xs.as_ptr()) },
-        &["link_area"],
-    );
-    unsafe { assert_eq!(fmi2EnterInitializationMode(f.c), OK) };
-    assert_eq!(f.get_real(vr::LINK_LENGTH), 0.35);
-    let vrs = [vr::ACTUATOR_VOLTAGE];
-    f.expect_error(
-        unsafe { fmi2SetRealInputDerivatives(f.c, vrs.as_ptr(), 1, &1, &f64::NAN) },
-        &["actuator_voltage", "finite"],
-    );
-}
-
-#[test]
-fn fixed_parameters_are_refused_after_initialisation_tunable_ones_retune() {
-    let f = Fmu::initialized();
-    f.expect_error(f.set_real(vr::LINK_LENGTH, 0.4), &["link_length", "fixed"]);
-    f.expect_error(f.set_integer(vr::MODEL, 1), &["model", "fixed"]);
-    f.expect_error(
-        f.set_boolean(vr::GEOMETRIC_STIFFENING, true),
-        &["geometric_stiffening"],
-    );
-    f.expect_error(
-        f.set_integer(vr::GAUGE_ELEMENT, 2),
-        &["gauge_element", "fixed"],
-    );
-    f.expect_error(
-        f.set_boolean(vr::ACTUATOR_STIFFNESS, false),
-        &["actuator_stiffness", "fixed"],
-    );
-    f.expect_error(f.set_real(vr::STRAIN, 0.0), &["strain", "cannot be set"]);
-    f.expect_error(
-        f.set_real(vr::NATURAL_FREQUENCY_1, 1.0),
-        &["natural_frequency[1]"],
-    );
-
     // 10 V at d1 = 1e-3 N.m/V is 0.01 N.m; at d1 = 2e-3 it is 0.02 N.m.
     assert_eq!(f.set_real(vr::ACTUATOR_VOLTAGE, 10.0), OK);
     assert!((f.get_real(vr::ACTUATOR_MOMENT) - 0.01).abs() < 1e-15);
@@ -187,22 +26,6 @@ fn fixed_parameters_are_refused_after_initialisation_tunable_ones_retune() {
     // A tunable value the model cannot honour is refused, naming it.
     f.expect_error(f.set_real(vr::VOLTAGE_MIN, 6.0), &["voltage_min = 6"]);
     assert_eq!(f.get_real(vr::VOLTAGE_MIN), -150.0);
-}
-
-#[test]
-fn integer_parameters_outside_their_declared_range_are_refused() {
-    let f = Fmu::new();
-    f.expect_error(f.set_integer(vr::MODEL, 3), &["model", "3", "range"]);
-    f.expect_error(
-        f.set_integer(vr::MESH_REFINEMENT, 0),
-        &["mesh_refinement", "0"],
-    );
-    for bad in [0, 4] {
-        f.expect_error(
-            f.set_integer(vr::GAUGE_ELEMENT, bad),
-            &["gauge_element", &bad.to_string(), "range"],
-        );
-    }
 }
 
 #[test]

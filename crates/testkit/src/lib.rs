@@ -2,10 +2,10 @@
 //! example and the fuzz targets (one copy of each helper, no `#[path]` includes).
 //!
 //! - [`recorder`]: the master's logger (fmi-sys's variadic C callback) and what it recorded;
-//! - [`master`]: an in-process master over the plant crate's exported `fmi2…` functions;
+//! - [`master`]: the plant in the shared in-process master (`fmi2_conformance::Fmu`);
 //! - [`fuzz`]: the fuzz operations (decoded with `arbitrary`), their executor and checks;
 //! - [`state_format`]: the serialized FMU state, read and written independently of the FMU;
-//! - [`packed`]: the packed `.fmu` built with `cargo fmu build`, and cargo's target directory;
+//! - [`packed`]: the plant's packed `.fmu` (all FMUs packed once), and cargo's target directory;
 //! - [`physics`]: helpers of the model tests.
 
 pub mod fuzz;
@@ -14,8 +14,11 @@ pub mod packed;
 pub mod physics;
 pub mod state_format;
 
+/// The shared master, the packed archives and the conformance suite over every FMU (the
+/// plant-free crate `fmi2-conformance`).
+pub use fmi2_conformance as conformance;
 /// The master's logger and what it recorded (the plant-free crate `fmi2-recorder`).
 pub use fmi2_recorder as recorder;
 
-pub use master::{Fmu, ERROR, OK, OUTPUTS};
+pub use master::{Fmu, ERROR, OK, OUTPUTS, PLANT};
 pub use recorder::Message;

@@ -1,18 +1,20 @@
-//! The FlexibleLinkController FMU through its exported functions, in process: feedthrough of
-//! the current strain, whole-sample steps and the refusal of others, agreement with the
-//! library's controller, bad parameters refused by name, FMU states.
-
-use std::ptr::null_mut;
+//! The FlexibleLinkController FMU through its exported functions, in process (the shared
+//! master, `fmi2_conformance::Fmu`): feedthrough of the current strain, whole-sample steps and
+//! the refusal of others, agreement with the library's controller, parameters the model refuses
+//! by name. What every FMU must do (phases, types, ranges, non-finite values, FMU states,
+//! threads, handles) is the conformance suite's, crates/fmi2-conformance.
 
 use flexible_link_controller::description::{vr, GUID};
 use flexible_link_controller::*;
-use fmi2_export::fmi_sys::fmi2::*;
-use fmi2_recorder::texts;
+use fmi2_conformance::{in_process_functions, Fmu, Functions, ERROR, OK};
 
-const OK: fmi2Status = fmi2Status_fmi2OK;
-const ERROR: fmi2Status = fmi2Status_fmi2Error;
+/// The controller's exported functions, for the shared master.
+static FUNCTIONS: Functions = in_process_functions!();
 
-fmi2_recorder::in_process_fmu!(GUID);
+/// An instance named after `name` (made unique), logging off.
+fn instance(name: &str) -> Fmu {
+    Fmu::instantiate(&FUNCTIONS, GUID, name)
+}
 
 /// A strain history that excites the filter: a decaying 9.6 Hz oscillation.
 fn strain_at(k: usize) -> f64 {
@@ -23,7 +25,7 @@ fn strain_at(k: usize) -> f64 {
 #[test]
 fn steps_agree_with_the_library_and_the_strain_feeds_through() {
     for law in [1, 2, 3] {
-        let fmu = Fmu::new(&format!("agree{law}"));
+        let fmu = instance(&format!("agree{law}"));
         assert_eq!(fmu.set_integer(vr::LAW, law), OK);
         assert_eq!(fmu.initialise(&[]), OK);
         let mut lib = Controller::new(&ControllerParameters {
@@ -49,12 +51,12 @@ fn steps_agree_with_the_library_and_the_strain_feeds_through() {
 
 #[test]
 fn a_step_that_is_not_a_whole_number_of_samples_is_refused() {
-    let fmu = Fmu::new("fractional");
+    let fmu = instance("fractional");
     assert_eq!(fmu.initialise(&[]), OK);
     assert_eq!(fmu.set_real(vr::STRAIN, 1e-4), OK);
     let before = fmu.get_real(vr::ACTUATOR_VOLTAGE);
     assert_eq!(fmu.step(0.0, 1.5e-3), ERROR);
-    let log = texts("fractional").join("\n");
+    let log = fmu.log();
     assert!(log.contains("step 0.0015 s"), "{log}");
     assert!(
         log.contains("not a whole multiple of sample_period"),
@@ -67,78 +69,14 @@ fn a_step_that_is_not_a_whole_number_of_samples_is_refused() {
 
 #[test]
 fn bad_parameters_are_refused_by_name() {
-    let fmu = Fmu::new("badlaw");
-    assert_eq!(fmu.set_integer(vr::LAW, 4), ERROR);
-    assert!(texts("badlaw").join("\n").contains("law"));
-    let fmu = Fmu::new("nyquist");
+    let fmu = instance("nyquist");
     assert_eq!(fmu.initialise(&[(vr::PPF_FREQUENCY, 600.0)]), ERROR);
-    let log = texts("nyquist").join("\n");
+    let log = fmu.log();
     assert!(log.contains("ppf_frequency = 600"), "{log}");
-    let fmu = Fmu::new("limits");
+    let fmu = instance("limits");
     assert_eq!(
         fmu.initialise(&[(vr::VOLTAGE_MIN, 10.0), (vr::VOLTAGE_MAX, 0.0)]),
         ERROR
     );
-    assert!(texts("limits").join("\n").contains("voltage_min = 10"));
-    let fmu = Fmu::new("nan");
-    assert_eq!(fmu.initialise(&[]), OK);
-    assert_eq!(fmu.set_real(vr::STRAIN, f64::NAN), ERROR);
-    assert!(texts("nan").join("\n").contains("strain"));
-}
-
-#[test]
-fn states_restore_and_serialize() {
-    let fmu = Fmu::new("states");
-    assert_eq!(fmu.initialise(&[]), OK);
-    for k in 0..50 {
-        assert_eq!(fmu.set_real(vr::STRAIN, strain_at(k)), OK);
-        assert_eq!(fmu.step(k as f64 * 1e-3, 1e-3), OK);
-    }
-    let mut state: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut state) }, OK);
-    let run = |from: usize| {
-        (from..from + 30)
-            .map(|k| {
-                assert_eq!(fmu.set_real(vr::STRAIN, strain_at(k)), OK);
-                let v = fmu.get_real(vr::ACTUATOR_VOLTAGE);
-                assert_eq!(fmu.step(k as f64 * 1e-3, 1e-3), OK);
-                v
-            })
-            .collect::<Vec<f64>>()
-    };
-    let first = run(50);
-    assert!(first.iter().any(|v| *v != 0.0));
-    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, OK);
-    assert_eq!(run(50), first);
-    // Through bytes, into a fresh instance.
-    let mut size = 0usize;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(fmu.c, state, &mut size) },
-        OK
-    );
-    let mut bytes = vec![0 as fmi2Byte; size];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(fmu.c, state, bytes.as_mut_ptr(), size) },
-        OK
-    );
-    let other = Fmu::new("states2");
-    let mut restored: fmi2FMUstate = null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut restored) },
-        OK
-    );
-    assert_eq!(unsafe { fmi2SetFMUstate(other.c, restored) }, OK);
-    let replay: Vec<f64> = (50..80)
-        .map(|k| {
-            assert_eq!(other.set_real(vr::STRAIN, strain_at(k)), OK);
-            let v = other.get_real(vr::ACTUATOR_VOLTAGE);
-            assert_eq!(other.step(k as f64 * 1e-3, 1e-3), OK);
-            v
-        })
-        .collect();
-    assert_eq!(replay, first);
-    unsafe {
-        fmi2FreeFMUstate(fmu.c, &mut state);
-        fmi2FreeFMUstate(other.c, &mut restored);
-    }
+    assert!(fmu.log().contains("voltage_min = 10"));
 }

@@ -1,0 +1,95 @@
+//! The handle probes: calls with handles a master should never pass (the state handle where a
+//! pointer to it belongs, freed or forged states, forged or freed components). Each must come
+//! back as fmi2Error with a logged message, not a crash. A crash would take the test process
+//! down, so a runner runs each probe in a child process of its own ([`PROBE_ENV`]) and checks
+//! that the child finished cleanly.
+
+use std::mem::ManuallyDrop;
+
+use fmi_sys::fmi2::*;
+
+use crate::master::{Fmu, ERROR};
+use crate::recorder;
+use crate::subject::Subject;
+
+/// The environment variable a runner sets in a child to `<modelIdentifier>:<probe>` to make
+/// it run one probe.
+pub const PROBE_ENV: &str = "FMI2_CONFORMANCE_PROBE";
+
+/// What a child prints once its probe passed, so the parent knows the probe ran.
+pub fn passed_marker(id: &str, probe: usize) -> String {
+    format!("handle probe {probe} on {id} passed")
+}
+
+/// The probes, numbered from 1, by what they pass.
+pub const PROBES: [&str; 6] = [
+    "fmi2FreeFMUstate(c, state) with the handle itself for the pointer to it",
+    "fmi2SetFMUstate with a state already freed",
+    "fmi2SetFMUstate with a pointer to 64 zero bytes",
+    "fmi2SetFMUstate with (fmi2FMUstate)0x10",
+    "fmi2DoStep on (fmi2Component)0x10",
+    "fmi2DoStep on a component after fmi2FreeInstance",
+];
+
+/// Asserts a probe's call gave fmi2Error and that an error was logged: under the instance's
+/// name when the FMU can still know it, else under any name on this thread.
+#[track_caller]
+fn expect_refused(what: &str, status: fmi2Status, f: Option<&Fmu>, errors_before: usize) {
+    assert_eq!(status, ERROR, "{what}: returned {status}, not fmi2Error");
+    let logged = match f {
+        Some(f) => f.messages().iter().any(|m| m.is_error()),
+        None => recorder::errors_on_this_thread() > errors_before,
+    };
+    assert!(logged, "{what}: fmi2Error but no error message logged");
+}
+
+/// Runs probe `n` (1 to 6) on `s`, panicking if the FMU does not refuse it as it should.
+///
+/// # Panics
+/// If `n` is not a probe's number, or the probe fails.
+pub fn run(s: &Subject, n: usize) {
+    let api = s.api;
+    let what = PROBES[n - 1];
+    let f = s.initialized(&format!("probe{n}"));
+    f.clear();
+    let before = recorder::errors_on_this_thread();
+    // SAFETY: these are the calls under test; a conforming FMU refuses each without touching
+    // what it was given beyond checking it.
+    unsafe {
+        match n {
+            1 => {
+                let st = f.get_state();
+                let status = fmi!(api.fmi2FreeFMUstate)(f.c, st as *mut fmi2FMUstate);
+                expect_refused(what, status, Some(&f), before);
+                f.free_state(st);
+            }
+            2 => {
+                let st = f.get_state();
+                f.free_state(st);
+                expect_refused(what, f.set_state(st), Some(&f), before);
+            }
+            3 => {
+                let mut zeros = [0u8; 64];
+                let status = f.set_state(zeros.as_mut_ptr().cast());
+                expect_refused(what, status, Some(&f), before);
+            }
+            4 => {
+                let status = f.set_state(0x10 as fmi2FMUstate);
+                expect_refused(what, status, Some(&f), before);
+            }
+            5 => {
+                let status = fmi!(api.fmi2DoStep)(0x10 as fmi2Component, 0.0, s.step_size(), 1);
+                expect_refused(what, status, None, before);
+            }
+            6 => {
+                let f = ManuallyDrop::new(f);
+                let c = f.c;
+                fmi!(api.fmi2FreeInstance)(c);
+                let status = fmi!(api.fmi2DoStep)(c, 0.0, s.step_size(), 1);
+                expect_refused(what, status, None, before);
+            }
+            _ => panic!("there is no handle probe {n}"),
+        }
+    }
+    println!("{}", passed_marker(&s.id, n));
+}
