@@ -11,7 +11,7 @@
 #
 #   bash scripts/memcheck.sh            full: 10 000 cycles and 10 000 round trips per FMU,
 #                                       1 hour simulated (3.6 M steps)
-#   bash scripts/memcheck.sh --quick    CI: 1 000 cycles and 2 000 round trips per FMU, the
+#   bash scripts/memcheck.sh --quick    CI: 2 000 cycles and 10 000 round trips per FMU, the
 #                                       same hour
 #
 # Exits non-zero on any leak, memory error, failed FMI call or growing RSS.
@@ -26,7 +26,7 @@ if ! command -v valgrind >/dev/null 2>&1; then
 fi
 
 if [[ "${1:-}" == "--quick" ]]; then
-    cycles=1000 trips=2000 seconds=3600
+    cycles=2000 trips=10000 seconds=3600
 else
     cycles=10000 trips=10000 seconds=3600
 fi

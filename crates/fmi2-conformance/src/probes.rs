@@ -9,7 +9,6 @@ use std::mem::ManuallyDrop;
 use fmi_sys::fmi2::*;
 
 use crate::master::{Fmu, ERROR};
-use crate::recorder;
 use crate::subject::Subject;
 
 /// The environment variable a runner sets in a child to `<modelIdentifier>:<probe>` to make
@@ -31,16 +30,16 @@ pub const PROBES: [&str; 6] = [
     "fmi2DoStep on a component after fmi2FreeInstance",
 ];
 
-/// Asserts a probe's call gave fmi2Error and that an error was logged: under the instance's
-/// name when the FMU can still know it, else under any name on this thread.
+/// Asserts a probe's call gave fmi2Error and that an error was logged through `logger` (the
+/// instance called, or for a call on no live instance the witness).
 #[track_caller]
-fn expect_refused(what: &str, status: fmi2Status, f: Option<&Fmu>, errors_before: usize) {
+fn expect_refused(what: &str, status: fmi2Status, logger: &Fmu) {
     assert_eq!(status, ERROR, "{what}: returned {status}, not fmi2Error");
-    let logged = match f {
-        Some(f) => f.messages().iter().any(|m| m.is_error()),
-        None => recorder::errors_on_this_thread() > errors_before,
-    };
-    assert!(logged, "{what}: fmi2Error but no error message logged");
+    let msgs = logger.messages();
+    assert!(
+        msgs.iter().any(|m| m.is_error()),
+        "{what}: fmi2Error but no error message logged: {msgs:?}"
+    );
 }
 
 /// Runs probe `n` (1 to 6) on `s`, panicking if the FMU does not refuse it as it should.
@@ -51,8 +50,11 @@ pub fn run(s: &Subject, n: usize) {
     let api = s.api;
     let what = PROBES[n - 1];
     let f = s.initialized(&format!("probe{n}"));
+    // A call on no live instance has no logger of its own; the glue reports it through a live
+    // instance of the same FMU (standard error when none is left). This one stays live
+    // through the probe, as a master's other instances would, so the message can be seen.
+    let witness = s.instantiate(&format!("witness{n}"));
     f.clear();
-    let before = recorder::errors_on_this_thread();
     // SAFETY: these are the calls under test; a conforming FMU refuses each without touching
     // what it was given beyond checking it.
     unsafe {
@@ -60,36 +62,39 @@ pub fn run(s: &Subject, n: usize) {
             1 => {
                 let st = f.get_state();
                 let status = fmi!(api.fmi2FreeFMUstate)(f.c, st as *mut fmi2FMUstate);
-                expect_refused(what, status, Some(&f), before);
+                expect_refused(what, status, &f);
                 f.free_state(st);
             }
             2 => {
                 let st = f.get_state();
                 f.free_state(st);
-                expect_refused(what, f.set_state(st), Some(&f), before);
+                expect_refused(what, f.set_state(st), &f);
             }
             3 => {
                 let mut zeros = [0u8; 64];
                 let status = f.set_state(zeros.as_mut_ptr().cast());
-                expect_refused(what, status, Some(&f), before);
+                expect_refused(what, status, &f);
             }
             4 => {
                 let status = f.set_state(0x10 as fmi2FMUstate);
-                expect_refused(what, status, Some(&f), before);
+                expect_refused(what, status, &f);
             }
             5 => {
+                witness.clear();
                 let status = fmi!(api.fmi2DoStep)(0x10 as fmi2Component, 0.0, s.step_size(), 1);
-                expect_refused(what, status, None, before);
+                expect_refused(what, status, &witness);
             }
             6 => {
                 let f = ManuallyDrop::new(f);
                 let c = f.c;
+                witness.clear();
                 fmi!(api.fmi2FreeInstance)(c);
                 let status = fmi!(api.fmi2DoStep)(c, 0.0, s.step_size(), 1);
-                expect_refused(what, status, None, before);
+                expect_refused(what, status, &witness);
             }
             _ => panic!("there is no handle probe {n}"),
         }
     }
+    drop(witness);
     println!("{}", passed_marker(&s.id, n));
 }
