@@ -39,7 +39,15 @@ fn subject(id: &str) -> &'static Subject {
         let dir = std::env::var_os("FMU_ARCHIVE_DIR")
             .map(PathBuf::from)
             .unwrap_or_else(|| packed::target_dir().join("fmu"));
-        Subject::load(id, &dir.join(format!("{id}.fmu"))).unwrap_or_else(|e| {
+        let archive = dir.join(format!("{id}.fmu"));
+        let id = id.to_owned();
+        // Unpacked on a thread of its own: the importer's temporary folder asks for the
+        // thread's handle, which std keeps for the main thread in a form valgrind reads as
+        // possibly lost; a spawned thread's goes with the thread.
+        let loaded = std::thread::spawn(move || Subject::load(&id, &archive))
+            .join()
+            .expect("the loading thread panicked");
+        loaded.unwrap_or_else(|e| {
             eprintln!("memcheck: {e} (pack the FMUs first: cargo fmu build)");
             std::process::exit(2)
         })
@@ -61,7 +69,10 @@ fn cycles(n: usize, s: &Subject) {
         );
         drop(f); // fmi2FreeInstance
     }
-    println!("cycles: {n} instantiate/initialise/step/free cycles of {}: all OK", s.id);
+    println!(
+        "cycles: {n} instantiate/initialise/step/free cycles of {}: all OK",
+        s.id
+    );
 }
 
 fn states(n: usize, s: &Subject) {
@@ -84,7 +95,10 @@ fn states(n: usize, s: &Subject) {
         f.free_state(st);
         f.free_state(d);
     }
-    println!("states: {n} get/set/serialize/deserialize round trips of {}: all OK", s.id);
+    println!(
+        "states: {n} get/set/serialize/deserialize round trips of {}: all OK",
+        s.id
+    );
 }
 
 /// Resident set size [KiB] from /proc/self/statm (second field, in pages).

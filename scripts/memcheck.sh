@@ -11,8 +11,11 @@
 #
 #   bash scripts/memcheck.sh            full: 10 000 cycles and 10 000 round trips per FMU,
 #                                       1 hour simulated (3.6 M steps)
-#   bash scripts/memcheck.sh --quick    CI: 2 000 cycles and 10 000 round trips per FMU, the
-#                                       same hour
+#   bash scripts/memcheck.sh --quick    CI: 800 cycles and 10 000 round trips per FMU, the
+#                                       same hour. Under valgrind on a shared 2-core machine:
+#                                       the plant 34 s + 12 s (Model II, 44 DOFs), the
+#                                       controller 3 s + 5 s, the motion profile 3 s + 4 s;
+#                                       the long run 22 s
 #
 # Exits non-zero on any leak, memory error, failed FMI call or growing RSS.
 set -euo pipefail
@@ -26,7 +29,7 @@ if ! command -v valgrind >/dev/null 2>&1; then
 fi
 
 if [[ "${1:-}" == "--quick" ]]; then
-    cycles=2000 trips=10000 seconds=3600
+    cycles=800 trips=10000 seconds=3600
 else
     cycles=10000 trips=10000 seconds=3600
 fi

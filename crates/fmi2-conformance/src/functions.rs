@@ -57,12 +57,6 @@ macro_rules! fmi {
             .$f
             .expect(concat!(stringify!($f), " is missing from the FMU"))
     };
-    ($table:ident . $field:ident . $f:ident) => {
-        $table
-            .$field
-            .$f
-            .expect(concat!(stringify!($f), " is missing from the FMU"))
-    };
 }
 
 /// Builds a [`Functions`] table of the `fmi2…` functions in scope where it is invoked: an FMU

@@ -222,6 +222,9 @@ impl Fmu {
     }
 
     /// fmi2SetFMUstate.
+    // The state handle is opaque to the master: only the FMU reads through it, and it must
+    // check it first (the handle probes pass it forged ones on purpose).
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
         let api = self.api;
         // SAFETY: the FMU checks the state handle it is given.
@@ -241,6 +244,9 @@ impl Fmu {
     /// The bytes of state `s` (fmi2SerializedFMUstateSize then fmi2SerializeFMUstate),
     /// asserting fmi2OK.
     #[track_caller]
+    // The state handle is opaque to the master: only the FMU reads through it, and it must
+    // check it first (the handle probes pass it forged ones on purpose).
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let api = self.api;
         let mut n = 0;
