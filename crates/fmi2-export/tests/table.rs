@@ -242,7 +242,17 @@ impl Model for Clamp {
 
 export_fmi2!(Clamp);
 
-fmi2_recorder::in_process_fmu!(GUID);
+/// An instance of the clamp, freed on drop (this crate's tests cannot use the shared master
+/// of `fmi2-conformance`, which depends on this crate).
+struct Fmu {
+    c: fmi2Component,
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) }
+    }
+}
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
@@ -253,6 +263,46 @@ fn last(name: &str) -> String {
 }
 
 impl Fmu {
+    /// A co-simulation instance named `name`, its messages recorded.
+    fn new(name: &str) -> Fmu {
+        fmi2_recorder::watch(name);
+        let cb = fmi2_recorder::callbacks();
+        let c_name = std::ffi::CString::new(name).unwrap();
+        let guid = std::ffi::CString::new(GUID).unwrap();
+        let res = std::ffi::CString::new("file:///tmp/").unwrap();
+        let c = unsafe {
+            fmi2Instantiate(
+                c_name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                res.as_ptr(),
+                &cb,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null(), "{:?}", texts(name));
+        Fmu { c }
+    }
+
+    fn set_real(&self, vr: u32, x: f64) -> fmi2Status {
+        unsafe { fmi2SetReal(self.c, &vr, 1, &x) }
+    }
+
+    fn set_integer(&self, vr: u32, x: i32) -> fmi2Status {
+        unsafe { fmi2SetInteger(self.c, &vr, 1, &x) }
+    }
+
+    fn get_real(&self, vr: u32) -> f64 {
+        let mut x = f64::NAN;
+        assert_eq!(unsafe { fmi2GetReal(self.c, &vr, 1, &mut x) }, OK);
+        x
+    }
+
+    fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
+    }
+
     fn enter(&self) {
         unsafe {
             assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), OK);

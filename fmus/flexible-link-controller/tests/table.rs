@@ -6,13 +6,19 @@
 use flexible_link_controller::description::{vr, GUID};
 use flexible_link_controller::fmu::ControllerFmu;
 use flexible_link_controller::*;
+use fmi2_conformance::{in_process_functions, Fmu, Functions};
 use fmi2_export::fmi_sys::fmi2::*;
-use fmi2_recorder::texts;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-fmi2_recorder::in_process_fmu!(GUID);
+/// This FMU's exported functions, for the shared in-process master.
+static FUNCTIONS: Functions = in_process_functions!();
+
+/// An instance named after `name` (made unique), logging off.
+fn new_instance(name: &str) -> Fmu {
+    Fmu::instantiate(&FUNCTIONS, GUID, name)
+}
 
 #[test]
 fn the_field_table_serves_the_description() {
@@ -21,13 +27,13 @@ fn the_field_table_serves_the_description() {
 
 #[test]
 fn a_real_outside_its_declared_range_is_refused_when_set() {
-    let fmu = Fmu::new("range");
+    let fmu = new_instance("range");
     unsafe {
         assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
     }
     assert_eq!(fmu.set_real(vr::SAMPLE_PERIOD, -1.0), ERROR);
-    let log = texts("range").join("\n");
+    let log = fmu.log();
     assert!(
         log.contains("sample_period (vr 14) = -1 is outside its declared range [0, inf]"),
         "{log}"
@@ -37,9 +43,9 @@ fn a_real_outside_its_declared_range_is_refused_when_set() {
 
 /// Fixing the values named in the refusal lets initialisation end and the controller run.
 fn refused_then_fixed(name: &str, bad: &[(u32, f64)], names: &[&str], fix: &[(u32, f64)]) {
-    let fmu = Fmu::new(name);
+    let fmu = new_instance(name);
     assert_eq!(fmu.initialise(bad), ERROR);
-    let log = texts(name).join("\n");
+    let log = fmu.log();
     for n in names {
         assert!(log.contains(n), "{n} not in {log}");
     }

@@ -3,8 +3,8 @@
 //! functions: refused at fmi2ExitInitializationMode with every parameter named, the instance
 //! left in initialization mode so the values can be corrected.
 
+use fmi2_conformance::{in_process_functions, Fmu, Functions};
 use fmi2_export::fmi_sys::fmi2::*;
-use fmi2_recorder::texts;
 use motion_profile::description::{vr, GUID};
 use motion_profile::fmu::MotionFmu;
 use motion_profile::*;
@@ -12,7 +12,13 @@ use motion_profile::*;
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-fmi2_recorder::in_process_fmu!(GUID);
+/// This FMU's exported functions, for the shared in-process master.
+static FUNCTIONS: Functions = in_process_functions!();
+
+/// An instance named after `name` (made unique), logging off.
+fn new_instance(name: &str) -> Fmu {
+    Fmu::instantiate(&FUNCTIONS, GUID, name)
+}
 
 #[test]
 fn the_field_table_serves_the_description() {
@@ -21,14 +27,14 @@ fn the_field_table_serves_the_description() {
 
 #[test]
 fn reals_outside_their_declared_range_are_refused_when_set() {
-    let fmu = Fmu::new("range");
+    let fmu = new_instance("range");
     unsafe {
         assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
     }
     assert_eq!(fmu.set_real(vr::DURATION, -0.1), ERROR);
     assert_eq!(fmu.set_real(vr::ACCELERATION_FRACTION, 0.6), ERROR);
-    let log = texts("range").join("\n");
+    let log = fmu.log();
     assert!(
         log.contains("duration (vr 5) = -0.1 is outside its declared range [0, inf]"),
         "{log}"
@@ -44,10 +50,10 @@ fn reals_outside_their_declared_range_are_refused_when_set() {
 
 #[test]
 fn a_zero_trapezoid_fraction_is_refused_naming_the_profile_and_can_be_corrected() {
-    let fmu = Fmu::new("trapezoid");
+    let fmu = new_instance("trapezoid");
     assert_eq!(fmu.set_integer(vr::PROFILE, 3), OK);
     assert_eq!(fmu.initialise(&[(vr::ACCELERATION_FRACTION, 0.0)]), ERROR);
-    let log = texts("trapezoid").join("\n");
+    let log = fmu.log();
     assert!(
         log.contains("acceleration_fraction = 0 must be in (0, 0.5] for profile = 3"),
         "{log}"
@@ -61,12 +67,12 @@ fn a_zero_trapezoid_fraction_is_refused_naming_the_profile_and_can_be_corrected(
 #[test]
 fn a_move_too_short_for_its_angle_is_refused_naming_both() {
     // θ̈ = 4Θ/T² = 4/(1e-155)² = 4e310 overflows.
-    let fmu = Fmu::new("overflow");
+    let fmu = new_instance("overflow");
     assert_eq!(
         fmu.initialise(&[(vr::DURATION, 1e-155), (vr::ANGLE, 1.0)]),
         ERROR
     );
-    let log = texts("overflow").join("\n");
+    let log = fmu.log();
     assert!(log.contains("duration = 0.000"), "{log}");
     assert!(log.contains("is so short for angle = 1 that"), "{log}");
     assert_eq!(fmu.set_real(vr::DURATION, 0.3), OK);
