@@ -9,10 +9,15 @@
 
 from __future__ import annotations
 
+import os
+
+import pandas as pd
+
 from .control import PController
 from .metrics import METRICS, metrics
 from .moves import BangBangMove, CycloidalMove, make_move
 from .plant import COLUMNS, Plant, PlantInstance, SimulationError, default_fmu
+from .protocols import Controller, Move
 from .scenario import SCENARIO_KEYS, Scenario
 from .sweep import grid_points, run_points, sweep, sweep_serial
 from .system import ControllerUnit, MotionUnit, default_ssp, read_system, run_system
@@ -20,9 +25,11 @@ from .system import ControllerUnit, MotionUnit, default_ssp, read_system, run_sy
 __all__ = [
     "BangBangMove",
     "COLUMNS",
+    "Controller",
     "ControllerUnit",
     "CycloidalMove",
     "METRICS",
+    "Move",
     "MotionUnit",
     "PController",
     "Plant",
@@ -45,19 +52,20 @@ __all__ = [
 
 
 def run(
-    fmu=None,
-    parameters: dict | None = None,
+    fmu: str | os.PathLike[str] | Plant | None = None,
+    parameters: dict[str, float | int | bool] | None = None,
     stop_time: float = 5.0,
     step: float = 1e-3,
-    move=None,
-    controller=None,
-):
+    move: Move | None = None,
+    controller: Controller | float | None = None,
+) -> pd.DataFrame:
     """One simulation of the plant FMU from t = 0 to `stop_time`, stepped every `step` seconds.
 
     `fmu`: a path to FlexibleLinkPiezo.fmu (default `default_fmu()`) or an unpacked `Plant`.
     `parameters`: start values by their modelDescription names. `move`: a `CycloidalMove`,
-    `BangBangMove` or any object with `acceleration_over(t0, t1)`; None keeps the hub still.
-    `controller`: a `PController`, a number (its Kp) or None for open loop.
+    `BangBangMove` or any `Move` (an object with `acceleration_over(t0, t1)`); None keeps the
+    hub still. `controller`: a `PController` or any `Controller`, a number (a P law's Kp) or
+    None for open loop.
 
     Returns a DataFrame with one row per communication point: time, strain, tip_deflection,
     actuator_voltage (what the driver applied over the step ending there), voltage_request (what

@@ -23,7 +23,7 @@ class PController:
     kp: float
     strain_reference: float = 0.0
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if not math.isfinite(self.kp):
             raise ValueError(f"Kp must be finite, got {self.kp!r}")
         if not math.isfinite(self.strain_reference):

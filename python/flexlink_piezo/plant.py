@@ -31,6 +31,9 @@ from fmpy.fmi2 import (
     fmi2True,
 )
 from fmpy.logging import addLoggerProxy
+from fmpy.model_description import ModelDescription, ScalarVariable
+
+from .protocols import Controller, Move
 
 #: The packed plant, relative to the repository root (what `cargo fmu build` writes).
 DEFAULT_FMU = Path("target") / "fmu" / "FlexibleLinkPiezo.fmu"
@@ -59,7 +62,7 @@ def default_fmu() -> Path:
 class Plant:
     """An unpacked FlexibleLinkPiezo.fmu: its description, value references and start types."""
 
-    def __init__(self, fmu: str | os.PathLike | None = None):
+    def __init__(self, fmu: str | os.PathLike[str] | None = None) -> None:
         path = Path(fmu) if fmu is not None else default_fmu()
         if not path.is_file():
             raise FileNotFoundError(f"no FMU at {path} (build it with `cargo fmu build`)")
@@ -79,12 +82,12 @@ class Plant:
         """Raises ValueError unless `name` is a parameter of the description."""
         check_parameter(self.md, name)
 
-    def instance(self, name: str = "flexlink_piezo") -> "PlantInstance":
+    def instance(self, name: str = "flexlink_piezo") -> PlantInstance:
         """A new instance of the FMU (free it with `close`, or use it as a context manager)."""
         return PlantInstance(self, name)
 
 
-def check_parameter(md, name: str) -> None:
+def check_parameter(md: ModelDescription, name: str) -> None:
     """Raises ValueError unless `name` is a parameter of the model description `md`."""
     names = [v.name for v in md.modelVariables if v.causality == "parameter"]
     if name not in names:
@@ -93,7 +96,7 @@ def check_parameter(md, name: str) -> None:
         )
 
 
-def file_digest(path: str | os.PathLike) -> str:
+def file_digest(path: str | os.PathLike[str]) -> str:
     """SHA-256 of a file: tells workers whether the FMU they unpacked is the one asked for."""
     h = hashlib.sha256()
     with open(path, "rb") as f:
@@ -102,7 +105,7 @@ def file_digest(path: str | os.PathLike) -> str:
     return h.hexdigest()
 
 
-def set_value(fmu, variable, value) -> None:
+def set_value(fmu: FMU2Slave, variable: ScalarVariable, value: float | int | bool) -> None:
     """Sets `value` on an fmpy FMU2Slave instance through the setter of `variable`'s type
     (an fmpy ModelVariable); a Boolean or Integer that the value does not fit is refused
     here, naming the variable, rather than silently truncated."""
@@ -122,7 +125,7 @@ def set_value(fmu, variable, value) -> None:
 class PlantInstance:
     """One FMU2Slave of a `Plant`, reusable across runs."""
 
-    def __init__(self, plant: Plant, name: str):
+    def __init__(self, plant: Plant, name: str) -> None:
         self.plant = plant
         self.messages: list[tuple[int, str, str]] = []
 
@@ -156,10 +159,10 @@ class PlantInstance:
         self._out_vr = (c_uint * 3)(vr["strain"], vr["tip_deflection"], vr["motor_angle"])
         self._vr = vr
 
-    def __enter__(self):
+    def __enter__(self) -> PlantInstance:
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     def close(self) -> None:
@@ -182,11 +185,11 @@ class PlantInstance:
 
     def simulate(
         self,
-        parameters: dict | None = None,
+        parameters: dict[str, float | int | bool] | None = None,
         stop_time: float = 5.0,
         step: float = 1e-3,
-        move=None,
-        controller=None,
+        move: Move | None = None,
+        controller: Controller | None = None,
     ) -> pd.DataFrame:
         """One run from t = 0 to `stop_time` in steps of `step` (see `flexlink_piezo.run`)."""
         if not (math.isfinite(step) and step > 0):

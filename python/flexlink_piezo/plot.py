@@ -21,7 +21,7 @@ LABELS = {
 }
 
 
-def plot_sweep(table: pd.DataFrame, params: list[str], metric: str, path: str | os.PathLike) -> None:
+def plot_sweep(table: pd.DataFrame, params: list[str], metric: str, path: str | os.PathLike[str]) -> None:
     """Writes a heat map of `metric` over two `params`, or a line plot over one. Failed points
     (and NaN figures, e.g. a run that never settled) are left blank."""
     if metric not in table:

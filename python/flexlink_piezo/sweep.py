@@ -14,15 +14,25 @@ import itertools
 import math
 import os
 import threading
+from collections.abc import Iterable, Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 import pandas as pd
 
 from .metrics import METRICS, metrics as run_metrics
 import fmpy
 
-from .plant import Plant, SimulationError, check_parameter, default_fmu, file_digest
+from .plant import Plant, PlantInstance, SimulationError, check_parameter, default_fmu, file_digest
 from .scenario import SCENARIO_KEYS, Scenario
+
+if TYPE_CHECKING:
+    # Imported when a sweep starts (it takes seconds); named here for the annotations only.
+    import distributed
+
+#: A study's points: parameter (or `SCENARIO_KEYS`) names to a value or a list of values, whose
+#: Cartesian product is the grid; or the points themselves, as a DataFrame or rows.
+Grid: TypeAlias = Mapping[str, Any] | pd.DataFrame | Iterable[Mapping[str, Any]]
 
 #: Chunks per worker when no chunk size is given: enough to balance uneven runs, few enough
 #: that the per-task overhead stays small against the runs.
@@ -47,7 +57,7 @@ def _remove_unpacked():
 WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
 
 
-def local_cluster(n_workers: int):
+def local_cluster(n_workers: int) -> distributed.LocalCluster:
     """A `LocalCluster` of `n_workers` single-threaded worker processes with `WORKER_CONFIG`
     (the nannies hand the configuration in force to the processes they start)."""
     import dask
@@ -58,7 +68,7 @@ def local_cluster(n_workers: int):
                             dashboard_address=None)
 
 
-def grid_points(grid) -> pd.DataFrame:
+def grid_points(grid: Grid) -> pd.DataFrame:
     """A DataFrame of points: a dict of lists as their Cartesian product (the first key varies
     slowest), or a DataFrame (or list of dicts) taken as it is."""
     if isinstance(grid, pd.DataFrame):
@@ -81,7 +91,7 @@ def _check_names(points: pd.DataFrame, md) -> None:
             check_parameter(md, name)
 
 
-def _run_one(inst, point: dict, scenario: Scenario, wanted: list[str]) -> dict:
+def _run_one(inst: PlantInstance, point: dict, scenario: Scenario, wanted: list[str]) -> dict:
     row = dict.fromkeys(wanted, math.nan)
     try:
         sc, parameters = scenario.with_point(point)
@@ -96,8 +106,9 @@ def _run_one(inst, point: dict, scenario: Scenario, wanted: list[str]) -> dict:
     return row
 
 
-def run_points(plant: Plant, points: list[dict], scenario: Scenario, wanted: list[str],
-               inst=None) -> list[dict]:
+def run_points(plant: Plant, points: list[dict[str, Any]], scenario: Scenario,
+               wanted: list[str], inst: PlantInstance | None = None
+               ) -> list[dict[str, Any]] | tuple[list[dict[str, Any]], PlantInstance]:
     """Runs the points in order on one instance (reset between runs); one result row each.
 
     With `inst` given, runs on it and returns it (or its replacement) open as `(rows, inst)`;
@@ -154,12 +165,12 @@ def _chunks(records: list[dict], size: int) -> list[list[dict]]:
 
 
 def sweep(
-    grid,
+    grid: Grid,
     metrics: list[str] | None = None,
-    client=None,
-    fmu=None,
+    client: distributed.Client | str | None = None,
+    fmu: str | os.PathLike[str] | None = None,
     scenario: Scenario | None = None,
-    out: str | os.PathLike | None = None,
+    out: str | os.PathLike[str] | None = None,
     chunk_size: int | None = None,
     ship_fmu: bool = False,
     progress: bool = False,
@@ -235,7 +246,12 @@ def sweep(
     return table
 
 
-def sweep_serial(grid, metrics=None, fmu=None, scenario=None) -> pd.DataFrame:
+def sweep_serial(
+    grid: Grid,
+    metrics: list[str] | None = None,
+    fmu: str | os.PathLike[str] | Plant | None = None,
+    scenario: Scenario | None = None,
+) -> pd.DataFrame:
     """The same table as `sweep`, run in this process on one instance (no Dask)."""
     wanted = list(METRICS if metrics is None else metrics)
     points = grid_points(grid)

@@ -20,8 +20,10 @@ import shutil
 import tempfile
 import zipfile
 from pathlib import Path
+from typing import Any
 
 import fmpy
+import pandas as pd
 from fmpy.fmi2 import FMU2Slave
 from lxml import etree
 
@@ -45,7 +47,7 @@ def default_ssp() -> Path:
     return Path(os.environ.get("FLEXIBLE_LINK_SYSTEM_SSP", DEFAULT_SSP))
 
 
-def read_system(ssp: str | os.PathLike) -> dict:
+def read_system(ssp: str | os.PathLike[str]) -> dict[str, Any]:
     """What `run_system` needs of an archive's SystemStructure.ssd.
 
     Returns {"sources": {component: FMU path inside the archive}, "parameters": {component:
@@ -85,7 +87,7 @@ def read_system(ssp: str | os.PathLike) -> dict:
 class Unit:
     """One packed FMU beside the plant: unpacked, instantiated, initialised with parameters."""
 
-    def __init__(self, path: str | os.PathLike, name: str, parameters: dict):
+    def __init__(self, path: str | os.PathLike[str], name: str, parameters: dict[str, Any]) -> None:
         self.path = Path(path)
         self.md = fmpy.read_model_description(str(self.path))
         self.variables = {v.name: v for v in self.md.modelVariables}
@@ -103,7 +105,7 @@ class Unit:
     def vr(self, name: str) -> int:
         return self.variables[name].valueReference
 
-    def initialise(self, extra: dict | None = None) -> None:
+    def initialise(self, extra: dict[str, Any] | None = None) -> None:
         """fmi2SetupExperiment, the parameters (and `extra`, unless set), initialisation."""
         f = self.fmu
         f.setupExperiment(startTime=0.0)
@@ -179,7 +181,7 @@ class MotionUnit(Stepped):
         return self.fmu.getReal([self._acceleration])[0]
 
 
-def split_parameters(parameters: dict | None) -> dict:
+def split_parameters(parameters: dict[str, Any] | None) -> dict[str, dict[str, Any]]:
     """{"component.name": value} as {component: {name: value}}, refusing unknown components."""
     out = {c: {} for c in COMPONENTS}
     for key, value in (parameters or {}).items():
@@ -193,8 +195,9 @@ def split_parameters(parameters: dict | None) -> dict:
     return out
 
 
-def run_system(ssp=None, parameters: dict | None = None, stop_time: float | None = None,
-               step: float | None = None):
+def run_system(ssp: str | os.PathLike[str] | None = None,
+               parameters: dict[str, float | int | bool] | None = None,
+               stop_time: float | None = None, step: float | None = None) -> pd.DataFrame:
     """One run of the SSP system's three FMUs in-process; a DataFrame like `run`'s.
 
     `ssp`: FlexibleLinkSystem.ssp (default `default_ssp()`). `parameters`: overrides of the
