@@ -122,8 +122,26 @@ fn variables_command(write_readme: bool) -> Result<(), String> {
     Ok(())
 }
 
+/// Parses the options of a subcommand that parses its own (`linearize`, `ssp`) as clap parses
+/// the others: `--help` (and `-h`) prints the help on stdout and exits 0, a bad option prints
+/// clap's usage message on stderr and exits 2. The subcommand parses `args` again when run.
+fn parse_own_options(name: &str, command: clap::Command, args: &[String]) {
+    let command = command
+        .bin_name(format!("cargo fmu {name}"))
+        .no_binary_name(true);
+    if let Err(e) = command.try_get_matches_from(args) {
+        e.exit();
+    }
+}
+
 fn main() -> ExitCode {
-    let result = match Cli::parse().command {
+    let command = Cli::parse().command;
+    match &command {
+        Commands::Linearize { args } => parse_own_options("linearize", linearize::command(), args),
+        Commands::Ssp { args } => parse_own_options("ssp", ssp::command(), args),
+        _ => {}
+    }
+    let result = match command {
         Commands::Build { no_cargo, out } => build_command(&build::Options { no_cargo, out }),
         Commands::Demo { fmu, out } => demo::run(fmu, out),
         Commands::Linearize { args } => {

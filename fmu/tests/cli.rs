@@ -101,3 +101,63 @@ fn building_twice_gives_the_same_fmu() {
     assert!(x == y, "two builds of the same sources differ");
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// The subcommands as the top-level help lists them (clap writes its `Commands:` section from
+/// the command definition, so a new subcommand appears here without this test naming it).
+fn subcommands() -> Vec<String> {
+    let out = fmu(&["--help"]);
+    assert!(out.status.success(), "--help: {}", text(&out.stderr));
+    let help = text(&out.stdout);
+    let section = help
+        .split("Commands:\n")
+        .nth(1)
+        .unwrap_or_else(|| panic!("--help has no Commands: section:\n{help}"));
+    section
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .filter_map(|l| l.split_whitespace().next().map(str::to_string))
+        .filter(|name| name != "help")
+        .collect()
+}
+
+#[test]
+fn every_subcommand_prints_its_help_on_stdout_and_exits_0() {
+    let commands = subcommands();
+    // The ones that parse their own options (linearize, ssp) are among them.
+    for known in ["build", "linearize", "ssp"] {
+        assert!(
+            commands.iter().any(|c| c == known),
+            "{known} not in {commands:?}"
+        );
+    }
+    for command in &commands {
+        for flag in ["--help", "-h"] {
+            let out = fmu(&[command, flag]);
+            let (stdout, stderr) = (text(&out.stdout), text(&out.stderr));
+            assert_eq!(
+                out.status.code(),
+                Some(0),
+                "`cargo fmu {command} {flag}` exited {:?}; stderr: {stderr}",
+                out.status
+            );
+            assert!(
+                stdout.contains("Usage:") && stdout.contains(command.as_str()),
+                "`cargo fmu {command} {flag}` printed no help on stdout: {stdout:?}"
+            );
+            assert!(
+                !stderr.contains("error"),
+                "`cargo fmu {command} {flag}` wrote an error: {stderr}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_bad_option_of_a_self_parsing_subcommand_is_a_usage_error() {
+    for command in ["linearize", "ssp"] {
+        let out = fmu(&[command, "--bogus"]);
+        assert_eq!(out.status.code(), Some(2), "{command} --bogus");
+        let err = text(&out.stderr);
+        assert!(err.contains("--bogus"), "{command}: {err}");
+    }
+}

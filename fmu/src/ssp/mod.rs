@@ -390,10 +390,10 @@ pub fn loop_connections() -> Vec<Connection> {
     ]
 }
 
-/// `cargo fmu ssp [--plant-only] [--voltage V] [--stop T] [--step H] [--out PATH]`.
-pub fn run(args: &[String], target: &Path) -> Result<(), String> {
+/// The arguments of `cargo fmu ssp`.
+pub fn command() -> clap::Command {
     use clap::{value_parser, Arg, ArgAction, Command};
-    let m = Command::new("ssp")
+    Command::new("ssp")
         .about("Write target/fmu/FlexibleLinkSystem.ssp (SSP 1.0) from the packed FMUs")
         .arg(
             Arg::new("plant-only")
@@ -434,6 +434,11 @@ pub fn run(args: &[String], target: &Path) -> Result<(), String> {
                 .value_parser(value_parser!(PathBuf))
                 .help("Archive path (default: <target>/fmu/FlexibleLinkSystem.ssp)"),
         )
+}
+
+/// `cargo fmu ssp [--plant-only] [--voltage V] [--stop T] [--step H] [--out PATH]`.
+pub fn run(args: &[String], target: &Path) -> Result<(), String> {
+    let m = command()
         .no_binary_name(true)
         .try_get_matches_from(args)
         .map_err(|e| e.to_string())?;
