@@ -1,9 +1,12 @@
-//! Replays every committed fuzz corpus file (fuzz/corpus/<target>/) through the same harness
-//! the cargo-fuzz targets run (`testkit::fuzz`), under plain `cargo test`: no nightly, no
-//! libFuzzer. A file that makes the harness panic names itself in the failure.
+//! Replays every committed fuzz corpus file (fuzz/corpus/<package>/<target>/ and
+//! fuzz/seeds/<package>/<target>/) through the same harness the cargo-fuzz targets run
+//! (`testkit::fuzz`), under plain `cargo test`: no nightly, no libFuzzer. The FMUs are the
+//! workspace's, as `fmu_discovery::discover` finds them; each one's harness comes from
+//! `testkit::fuzz::linked` by model identifier. A file that makes the harness panic names
+//! itself in the failure.
 //!
-//! `cargo test --test fuzz_regression -- --ignored write_seeds` rewrites the seed sets in
-//! fuzz/seeds/<target>/ (the starting points of a campaign; scripts in fuzz/README.md).
+//! `cargo test --test fuzz_regression -- --ignored write_seeds` rewrites the seed sets of every
+//! FMU (the starting points of a campaign; scripts in fuzz/README.md).
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
@@ -12,11 +15,37 @@ use std::ptr::null_mut;
 use flexible_link_piezo::*;
 use fmi_sys::fmi2::*;
 use testkit::fuzz::{
-    call_sequence, call_sequence_seeds, deserialize_state, encode_ops, real, run_ops, step_now,
-    var, Master, Op, Slot, StepSize,
+    call_sequence, call_sequence_seeds, deserialize_state, encode_ops, real, run_ops, state_seeds,
+    step_now, var, workspace_fmus, Description, FuzzFmu, Master, Op, Slot, StepSize,
 };
-use testkit::state_format::{self, header_len};
+use testkit::state_format;
 use testkit::*;
+
+/// A fuzz target's harness.
+type Target = fn(FuzzFmu, &[u8]);
+
+/// The two fuzz targets, by the names of their corpus folders.
+const TARGETS: [(&str, Target); 2] = [
+    ("call_sequence", call_sequence),
+    ("deserialize_state", deserialize_state),
+];
+
+/// The harness of the plant, for the plant's own tests below.
+fn plant() -> FuzzFmu {
+    let mut all = fmus().into_iter();
+    all.find(|f| f.1.model_identifier() == MODEL_IDENTIFIER)
+        .expect("the plant is an FMU of the workspace")
+        .1
+}
+
+fn fuzz_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz")
+}
+
+/// Every FMU package of the workspace with its harness.
+fn fmus() -> Vec<(String, FuzzFmu)> {
+    workspace_fmus().unwrap_or_else(|e| panic!("{e}"))
+}
 
 fn files(dir: &Path) -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -28,17 +57,18 @@ fn files(dir: &Path) -> Vec<PathBuf> {
     v
 }
 
-/// Runs every file of fuzz/corpus/<target> and fuzz/seeds/<target> through `run`; at least
-/// `min` files must be there, so a missing corpus cannot pass as an empty one.
-fn replay(target: &str, min: usize, run: fn(&[u8])) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz");
-    let mut all = files(&root.join("corpus").join(target));
-    assert!(
-        all.len() >= min,
-        "fuzz/corpus/{target} has {} files, expected at least {min}",
-        all.len()
-    );
-    all.extend(files(&root.join("seeds").join(target)));
+/// Runs every file of fuzz/corpus/<package>/<target> and fuzz/seeds/<package>/<target>
+/// through `run`; at least `min` corpus files must be there, so a missing corpus cannot pass
+/// as an empty one. Returns the failures, each naming its file.
+fn replay(package: &str, target: &str, min: usize, run: impl Fn(&[u8])) -> Vec<String> {
+    let mut all = files(&fuzz_dir().join("corpus").join(package).join(target));
+    if all.len() < min {
+        return vec![format!(
+            "fuzz/corpus/{package}/{target} has {} files, expected at least {min}",
+            all.len()
+        )];
+    }
+    all.extend(files(&fuzz_dir().join("seeds").join(package).join(target)));
     let mut failed = Vec::new();
     for path in &all {
         let data = std::fs::read(path).unwrap();
@@ -51,44 +81,117 @@ fn replay(target: &str, min: usize, run: fn(&[u8])) {
             failed.push(format!("{}: {why}", path.display()));
         }
     }
+    eprintln!("{package}/{target}: replayed {} inputs", all.len());
+    failed
+}
+
+/// Replays one target's corpus of every FMU.
+fn replay_all(target: &str) {
+    let run = TARGETS.iter().find(|t| t.0 == target).expect("a target").1;
+    let mut failed = Vec::new();
+    for (package, fmu) in fmus() {
+        failed.extend(replay(&package, target, 10, |d| run(fmu, d)));
+    }
     assert!(
         failed.is_empty(),
         "{} inputs failed:\n{}",
         failed.len(),
         failed.join("\n")
     );
-    eprintln!("{target}: replayed {} inputs", all.len());
 }
 
 #[test]
 fn deserialize_state_corpus() {
-    replay("deserialize_state", 20, deserialize_state);
+    replay_all("deserialize_state");
 }
 
 #[test]
 fn call_sequence_corpus() {
-    replay("call_sequence", 20, call_sequence);
+    replay_all("call_sequence");
+}
+
+/// Every corpus folder belongs to a discovered FMU and a target (none left over from a
+/// renamed package), and every FMU has both targets in fuzz/fuzz_targets/.
+#[test]
+fn corpora_and_targets_match_the_discovered_fmus() {
+    let packages: Vec<String> = fmus().into_iter().map(|f| f.0).collect();
+    for kind in ["corpus", "seeds"] {
+        for dir in std::fs::read_dir(fuzz_dir().join(kind)).unwrap() {
+            let dir = dir.unwrap().path();
+            let name = dir.file_name().unwrap().to_string_lossy().into_owned();
+            assert!(
+                packages.contains(&name),
+                "fuzz/{kind}/{name} is no FMU package of the workspace ({packages:?})"
+            );
+            for sub in std::fs::read_dir(&dir).unwrap() {
+                let sub = sub.unwrap().file_name().to_string_lossy().into_owned();
+                assert!(
+                    TARGETS.iter().any(|t| t.0 == sub),
+                    "fuzz/{kind}/{name}/{sub} is no fuzz target"
+                );
+            }
+        }
+    }
+    for package in &packages {
+        for (target, _) in TARGETS {
+            let file = fuzz_dir()
+                .join("fuzz_targets")
+                .join(format!("{target}-{package}.rs"));
+            assert!(file.is_file(), "{} is missing", file.display());
+        }
+    }
 }
 
 /// The harness itself must catch what it claims to: a state the FMU accepts is fine, but an
 /// error without a log line, or NaN from fmi2GetReal with fmi2OK, makes it panic. Checked on
-/// a logger that drops messages: every refusal then lacks its log line.
+/// a logger that drops messages: every refusal then lacks its log line. On every FMU.
 #[test]
 fn harness_rejects_a_refusal_without_a_log_line() {
-    // The outputs of a fresh instance are refused before initialisation, with a log line: the
-    // harness accepts that.
-    run_ops(&[Op::GetOutputs(Slot::First)]);
-    // The same with the recorder's messages swallowed must fail the harness's check.
-    let r = catch_unwind(|| {
-        let mut m = Master::new();
-        m.instantiate_valid(0);
-        m.drop_log_for_test(Slot::First);
-        m.get_outputs(0);
-        m.finish();
-    });
-    let e = r.expect_err("the harness accepted fmi2Error without a log line");
-    let text = e.downcast_ref::<String>().cloned().unwrap_or_default();
-    assert!(text.contains("without an error log line"), "{text}");
+    for (package, fmu) in fmus() {
+        // The outputs of a fresh instance are refused before initialisation, with a log
+        // line: the harness accepts that.
+        run_ops(fmu, &[Op::GetOutputs(Slot::First)]);
+        // The same with the recorder's messages swallowed must fail the harness's check.
+        let r = catch_unwind(|| {
+            let mut m = Master::new(fmu);
+            m.instantiate_valid(0);
+            m.drop_log_for_test(Slot::First);
+            m.get_outputs(0);
+            m.finish();
+        });
+        let e = r.expect_err(&format!(
+            "{package}: the harness accepted fmi2Error without a log line"
+        ));
+        let text = e.downcast_ref::<String>().cloned().unwrap_or_default();
+        assert!(
+            text.contains("without an error log line"),
+            "{package}: {text}"
+        );
+    }
+}
+
+/// What the replay reads of each FMU at run time (its modelDescription.xml, the state prefix
+/// learnt from a state it writes) is what its build script generated: checked on the plant,
+/// whose tables this binary links, and against the plant's independent state reading.
+#[test]
+fn the_descriptions_read_at_run_time_are_the_generated_tables() {
+    let read = plant().description;
+    assert_eq!(read, Description::of::<Plant>());
+    assert_eq!(
+        plant().with_header(b"xyz"),
+        state_format::with_header(b"xyz")
+    );
+    for (package, fmu) in fmus() {
+        // Every FMU's own states carry the header the harness writes.
+        for (_, bytes) in state_seeds(fmu) {
+            let head = fmu.with_header(&[]).len();
+            assert_eq!(
+                fmu.with_header(&bytes[head..]),
+                bytes,
+                "{package}: the FMU's own state"
+            );
+        }
+    }
 }
 
 // ---- defects the fuzzers found ---------------------------------------------------------------
@@ -240,30 +343,37 @@ fn tunable_parameters_that_overflow_the_outputs_are_refused() {
     }
 }
 
-/// The two call sequences that found defects (fuzz/corpus/call_sequence/regress-*), written as
+/// The two call sequences that found defects (fuzz/corpus/flexible-link-piezo/call_sequence/regress-*), written as
 /// operations through the harness: θ̈ ≠ 0 then a step of 5e153 s (it hung), and
 /// link_thickness = f64::MAX after initialisation (the strain became NaN with fmi2OK).
 #[test]
 fn the_call_sequences_that_found_defects_pass_the_harness() {
     use Slot::First as A;
     let start = std::time::Instant::now();
-    run_ops(&[
-        Op::Initialize(A),
-        Op::SetReal(A, vec![(var(vr::MOTOR_ACCELERATION), real(0.111))]),
-        step_now(A, StepSize::Raw(5e153)),
-        step_now(A, StepSize::Usual(0)),
-    ]);
+    let p = plant();
+    run_ops(
+        p,
+        &[
+            Op::Initialize(A),
+            Op::SetReal(A, vec![(var(&p, "motor_acceleration"), real(0.111))]),
+            step_now(A, StepSize::Raw(5e153)),
+            step_now(A, StepSize::Usual(0)),
+        ],
+    );
     assert!(start.elapsed().as_secs_f64() < 5.0, "{:?}", start.elapsed());
-    run_ops(&[
-        Op::Initialize(A),
-        Op::SetReal(A, vec![(var(vr::LINK_THICKNESS), real(f64::MAX))]),
-        Op::Run {
-            slot: A,
-            steps: 3,
-            amplitude: real(10.0),
-        },
-        Op::GetReal(A, vec![var(vr::STRAIN)]),
-    ]);
+    run_ops(
+        p,
+        &[
+            Op::Initialize(A),
+            Op::SetReal(A, vec![(var(&p, "link_thickness"), real(f64::MAX))]),
+            Op::Run {
+                slot: A,
+                steps: 3,
+                amplitude: real(10.0),
+            },
+            Op::GetReal(A, vec![var(&p, "strain")]),
+        ],
+    );
 }
 
 /// Live heap bytes allocated by this thread (a counting allocator, for the leak test below;
@@ -372,55 +482,32 @@ fn serialized(f: &Fmu) -> Vec<u8> {
     }
 }
 
-/// Real serialized states in every phase, of Model I and II, with and without stiffening.
-fn state_seeds() -> Vec<Vec<u8>> {
-    let mut out = Vec::new();
-    for (model, stiff) in [(2, false), (1, false), (2, true), (1, true)] {
-        let f = Fmu::new();
-        assert_eq!(f.set_integer(vr::MODEL, model), OK);
-        assert_eq!(f.set_boolean(vr::GEOMETRIC_STIFFENING, stiff), OK);
-        out.push(serialized(&f)); // Instantiated
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 1, 10.0), OK);
-            assert_eq!(fmi2EnterInitializationMode(f.c), OK);
-        }
-        out.push(serialized(&f)); // InitializationMode
-        unsafe { assert_eq!(fmi2ExitInitializationMode(f.c), OK) };
-        assert_eq!(f.set_real(vr::MOTOR_ACCELERATION, 40.0), OK);
-        assert_eq!(f.set_real(vr::ACTUATOR_VOLTAGE, 100.0), OK);
-        for k in 0..20 {
-            assert_eq!(f.step(k as f64 * 1e-3, 1e-3), OK);
-        }
-        out.push(serialized(&f)); // StepComplete, moving
-        unsafe { assert_eq!(fmi2Terminate(f.c), OK) };
-        out.push(serialized(&f)); // Terminated
-    }
-    out
-}
-
 #[test]
 #[ignore = "writes fuzz/seeds/; run by hand"]
 fn write_seeds() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("fuzz")
-        .join("seeds");
-    let dir = root.join("deserialize_state");
-    std::fs::create_dir_all(&dir).unwrap();
-    let header_len = header_len();
-    for (i, s) in state_seeds().iter().enumerate() {
-        let mode = (i % 8) as u8 & !1; // bits 1..3: model I/II, stiffening, logging
-        let mut raw = vec![mode];
-        raw.extend_from_slice(s);
-        std::fs::write(dir.join(format!("state-{i:02}-raw")), raw).unwrap();
-        let mut payload = vec![mode | 1];
-        payload.extend_from_slice(&s[header_len..]);
-        std::fs::write(dir.join(format!("state-{i:02}-payload")), payload).unwrap();
-    }
-    std::fs::write(dir.join("garbage"), b"\x00not a state at all").unwrap();
+    for (package, fmu) in fmus() {
+        let root = fuzz_dir().join("seeds").join(&package);
+        let dir = root.join("deserialize_state");
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let header_len = fmu.with_header(&[]).len();
+        for (i, (mode, s)) in state_seeds(fmu).iter().enumerate() {
+            // Bit 3 (logging) on every other seed; bits 1 and 2 as the state was made.
+            let mode = mode | if i % 2 == 1 { 8 } else { 0 };
+            let mut raw = vec![mode];
+            raw.extend_from_slice(s);
+            std::fs::write(dir.join(format!("state-{i:02}-raw")), raw).unwrap();
+            let mut payload = vec![mode | 1];
+            payload.extend_from_slice(&s[header_len..]);
+            std::fs::write(dir.join(format!("state-{i:02}-payload")), payload).unwrap();
+        }
+        std::fs::write(dir.join("garbage"), b"\x00not a state at all").unwrap();
 
-    let dir = root.join("call_sequence");
-    std::fs::create_dir_all(&dir).unwrap();
-    for (name, ops) in call_sequence_seeds() {
-        std::fs::write(dir.join(name), encode_ops(&ops)).unwrap();
+        let dir = root.join("call_sequence");
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        for (name, ops) in call_sequence_seeds(&fmu) {
+            std::fs::write(dir.join(name), encode_ops(&ops)).unwrap();
+        }
     }
 }

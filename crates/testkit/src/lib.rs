@@ -9,13 +9,17 @@
 //! - [`physics`]: helpers of the model tests.
 
 pub mod fuzz;
+#[cfg(feature = "plant")]
 pub mod master;
 pub mod packed;
+#[cfg(feature = "plant")]
 pub mod physics;
+#[cfg(feature = "plant")]
 pub mod state_format;
 
 /// The master's logger and what it recorded (the plant-free crate `fmi2-recorder`).
 pub use fmi2_recorder as recorder;
 
+#[cfg(feature = "plant")]
 pub use master::{Fmu, ERROR, OK, OUTPUTS};
 pub use recorder::Message;

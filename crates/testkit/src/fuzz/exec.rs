@@ -3,7 +3,7 @@
 use std::ffi::{c_char, CString};
 use std::ptr::null_mut;
 
-use flexible_link_piezo::*;
+use fmi2_export::{Causality, Type};
 use fmi_sys::fmi2::*;
 
 use super::master::Master;
@@ -14,6 +14,7 @@ impl Master {
     /// an empty slot first makes a valid instance there, as a master would.
     pub fn run(&mut self, op: &Op) {
         let slot = op_slot(op);
+        let fmu = self.fmu;
         if !matches!(op, Op::Instantiate { .. }) && !self.is_live(slot) {
             self.instantiate_valid(slot);
         }
@@ -38,57 +39,57 @@ impl Master {
             } => {
                 let (tol, start, stop) = (tolerance.value(), start.value(), stop.value());
                 let defined = *stop_defined as fmi2Boolean;
-                let status = self.call(slot, "fmi2SetupExperiment", |c| unsafe {
-                    fmi2SetupExperiment(c, 1, tol, start, defined, stop)
+                let status = self.call(slot, "fmi2SetupExperiment", |api, c| unsafe {
+                    (api.setup_experiment)(c, 1, tol, start, defined, stop)
                 });
                 if status == Some(fmi2Status_fmi2OK) {
                     self.slots[slot].as_mut().expect("live").time = start;
                 }
             }
             Op::EnterInitializationMode(_) => {
-                self.call(slot, "fmi2EnterInitializationMode", |c| unsafe {
-                    fmi2EnterInitializationMode(c)
+                self.call(slot, "fmi2EnterInitializationMode", |api, c| unsafe {
+                    (api.enter_initialization_mode)(c)
                 });
             }
             Op::ExitInitializationMode(_) => {
-                self.call(slot, "fmi2ExitInitializationMode", |c| unsafe {
-                    fmi2ExitInitializationMode(c)
+                self.call(slot, "fmi2ExitInitializationMode", |api, c| unsafe {
+                    (api.exit_initialization_mode)(c)
                 });
             }
             Op::SetReal(_, pairs) => {
-                let vrs: Vec<u32> = pairs.iter().map(|p| p.0.value()).collect();
+                let vrs: Vec<u32> = pairs.iter().map(|p| p.0.value(&fmu)).collect();
                 let xs: Vec<f64> = pairs.iter().map(|p| p.1.value()).collect();
-                self.call(slot, "fmi2SetReal", |c| unsafe {
-                    fmi2SetReal(c, vrs.as_ptr(), vrs.len(), xs.as_ptr())
+                self.call(slot, "fmi2SetReal", |api, c| unsafe {
+                    (api.set_real)(c, vrs.as_ptr(), vrs.len(), xs.as_ptr())
                 });
             }
             Op::GetReal(_, vrs) => {
-                let vrs: Vec<u32> = vrs.iter().map(|r| r.value()).collect();
+                let vrs: Vec<u32> = vrs.iter().map(|r| r.value(&fmu)).collect();
                 self.get_reals(slot, &vrs);
             }
             Op::SetInteger(_, pairs) => {
-                let vrs: Vec<u32> = pairs.iter().map(|p| p.0.value()).collect();
+                let vrs: Vec<u32> = pairs.iter().map(|p| p.0.value(&fmu)).collect();
                 let xs: Vec<i32> = pairs.iter().map(|p| p.1.value()).collect();
-                self.call(slot, "fmi2SetInteger", |c| unsafe {
-                    fmi2SetInteger(c, vrs.as_ptr(), vrs.len(), xs.as_ptr())
+                self.call(slot, "fmi2SetInteger", |api, c| unsafe {
+                    (api.set_integer)(c, vrs.as_ptr(), vrs.len(), xs.as_ptr())
                 });
             }
             Op::GetInteger(_, r) => {
-                let (r, mut x) = (r.value(), 0);
-                self.call(slot, "fmi2GetInteger", |c| unsafe {
-                    fmi2GetInteger(c, &r, 1, &mut x)
+                let (r, mut x) = (r.value(&fmu), 0);
+                self.call(slot, "fmi2GetInteger", |api, c| unsafe {
+                    (api.get_integer)(c, &r, 1, &mut x)
                 });
             }
             Op::SetBoolean(_, r, b) => {
-                let r = r.value();
-                self.call(slot, "fmi2SetBoolean", |c| unsafe {
-                    fmi2SetBoolean(c, &r, 1, b)
+                let r = r.value(&fmu);
+                self.call(slot, "fmi2SetBoolean", |api, c| unsafe {
+                    (api.set_boolean)(c, &r, 1, b)
                 });
             }
             Op::GetBoolean(_, r) => {
-                let (r, mut b) = (r.value(), 0);
-                self.call(slot, "fmi2GetBoolean", |c| unsafe {
-                    fmi2GetBoolean(c, &r, 1, &mut b)
+                let (r, mut b) = (r.value(&fmu), 0);
+                self.call(slot, "fmi2GetBoolean", |api, c| unsafe {
+                    (api.get_boolean)(c, &r, 1, &mut b)
                 });
             }
             Op::DoStep {
@@ -105,8 +106,8 @@ impl Master {
                     StepPoint::At(t) => t.value(),
                 };
                 let no_prior = *no_set_prior as fmi2Boolean;
-                let status = self.call(slot, "fmi2DoStep", |c| unsafe {
-                    fmi2DoStep(c, t, h, no_prior)
+                let status = self.call(slot, "fmi2DoStep", |api, c| unsafe {
+                    (api.do_step)(c, t, h, no_prior)
                 });
                 if status == Some(fmi2Status_fmi2OK) {
                     self.slots[slot].as_mut().expect("live").time = t + h;
@@ -141,42 +142,44 @@ impl Master {
                 }
             }
             Op::Reset(_) => {
-                self.call(slot, "fmi2Reset", |c| unsafe { fmi2Reset(c) });
+                self.call(slot, "fmi2Reset", |api, c| unsafe { (api.reset)(c) });
                 if let Some(s) = self.slots[slot].as_mut() {
                     s.time = 0.0;
                 }
             }
             Op::Terminate(_) => {
-                self.call(slot, "fmi2Terminate", |c| unsafe { fmi2Terminate(c) });
+                self.call(slot, "fmi2Terminate", |api, c| unsafe {
+                    (api.terminate)(c)
+                });
             }
             Op::SetInputDerivative {
                 vr, order, value, ..
             } => {
-                let (r, order, x) = (vr.value(), order.value(), value.value());
-                self.call(slot, "fmi2SetRealInputDerivatives", |c| unsafe {
-                    fmi2SetRealInputDerivatives(c, &r, 1, &order, &x)
+                let (r, order, x) = (vr.value(&fmu), order.value(), value.value());
+                self.call(slot, "fmi2SetRealInputDerivatives", |api, c| unsafe {
+                    (api.set_real_input_derivatives)(c, &r, 1, &order, &x)
                 });
             }
             Op::SetDebugLogging { on, categories, .. } => {
                 let names: Vec<CString> = categories
                     .iter()
-                    .map(|k| CString::new(k.name()).expect("no NUL in a category"))
+                    .map(|k| CString::new(k.name(&fmu)).expect("no NUL in a category"))
                     .collect();
                 let ptrs: Vec<*const c_char> = names.iter().map(|s| s.as_ptr()).collect();
                 let on = *on as fmi2Boolean;
-                self.call(slot, "fmi2SetDebugLogging", |c| unsafe {
-                    fmi2SetDebugLogging(c, on, ptrs.len(), ptrs.as_ptr())
+                self.call(slot, "fmi2SetDebugLogging", |api, c| unsafe {
+                    (api.set_debug_logging)(c, on, ptrs.len(), ptrs.as_ptr())
                 });
             }
-            Op::Strings(_, r) => self.strings(slot, r.value()),
+            Op::Strings(_, r) => self.strings(slot, r.value(&fmu)),
             Op::StatusQueries(_, kind) => self.status_queries(slot, *kind),
             Op::Derivatives(_, r) => {
-                let (r, order, mut x) = (r.value(), 1, 0.0);
-                self.call(slot, "fmi2GetRealOutputDerivatives", |c| unsafe {
-                    fmi2GetRealOutputDerivatives(c, &r, 1, &order, &mut x)
+                let (r, order, mut x) = (r.value(&fmu), 1, 0.0);
+                self.call(slot, "fmi2GetRealOutputDerivatives", |api, c| unsafe {
+                    (api.get_real_output_derivatives)(c, &r, 1, &order, &mut x)
                 });
-                self.call(slot, "fmi2GetDirectionalDerivative", |c| unsafe {
-                    fmi2GetDirectionalDerivative(c, &r, 1, &r, 1, &1.0, &mut x)
+                self.call(slot, "fmi2GetDirectionalDerivative", |api, c| unsafe {
+                    (api.get_directional_derivative)(c, &r, 1, &r, 1, &1.0, &mut x)
                 });
             }
             Op::Initialize(_) => {
@@ -197,12 +200,12 @@ impl Master {
 
     fn strings(&mut self, slot: usize, r: u32) {
         let mut s: fmi2String = std::ptr::null();
-        self.call(slot, "fmi2GetString", |c| unsafe {
-            fmi2GetString(c, &r, 1, &mut s)
+        self.call(slot, "fmi2GetString", |api, c| unsafe {
+            (api.get_string)(c, &r, 1, &mut s)
         });
         let v = c"text".as_ptr();
-        self.call(slot, "fmi2SetString", |c| unsafe {
-            fmi2SetString(c, &r, 1, &v)
+        self.call(slot, "fmi2SetString", |api, c| unsafe {
+            (api.set_string)(c, &r, 1, &v)
         });
     }
 
@@ -210,32 +213,40 @@ impl Master {
         let kind = fmi2StatusKind::from(kind % 5);
         let (mut st, mut x, mut i, mut b) = (0, 0.0, 0, 0);
         let mut s: fmi2String = std::ptr::null();
-        self.call(slot, "fmi2GetStatus", |c| unsafe {
-            fmi2GetStatus(c, kind, &mut st)
+        self.call(slot, "fmi2GetStatus", |api, c| unsafe {
+            (api.get_status)(c, kind, &mut st)
         });
-        self.call(slot, "fmi2GetRealStatus", |c| unsafe {
-            fmi2GetRealStatus(c, kind, &mut x)
+        self.call(slot, "fmi2GetRealStatus", |api, c| unsafe {
+            (api.get_real_status)(c, kind, &mut x)
         });
-        self.call(slot, "fmi2GetIntegerStatus", |c| unsafe {
-            fmi2GetIntegerStatus(c, kind, &mut i)
+        self.call(slot, "fmi2GetIntegerStatus", |api, c| unsafe {
+            (api.get_integer_status)(c, kind, &mut i)
         });
-        self.call(slot, "fmi2GetBooleanStatus", |c| unsafe {
-            fmi2GetBooleanStatus(c, kind, &mut b)
+        self.call(slot, "fmi2GetBooleanStatus", |api, c| unsafe {
+            (api.get_boolean_status)(c, kind, &mut b)
         });
-        self.call(slot, "fmi2GetStringStatus", |c| unsafe {
-            fmi2GetStringStatus(c, kind, &mut s)
+        self.call(slot, "fmi2GetStringStatus", |api, c| unsafe {
+            (api.get_string_status)(c, kind, &mut s)
         });
-        self.call(slot, "fmi2CancelStep", |c| unsafe { fmi2CancelStep(c) });
+        self.call(slot, "fmi2CancelStep", |api, c| unsafe {
+            (api.cancel_step)(c)
+        });
     }
 
-    /// `n` steps of 1 ms with a varying input, as a simulation would make them.
+    /// `n` steps of 1 ms (every FMU's default step size, a whole number of the controller's
+    /// default samples) with every Real input varying, as a simulation would make them.
     fn run_steps(&mut self, slot: usize, n: usize, amplitude: f64) {
+        let inputs = self.fmu.vrs(Type::Real, Causality::Input);
         for k in 0..n {
-            let a = amplitude * (k as f64 * 0.7).sin();
-            let r = vr::MOTOR_ACCELERATION;
-            self.call(slot, "fmi2SetReal", |c| unsafe {
-                fmi2SetReal(c, &r, 1, &a)
-            });
+            // Each input its own phase, so no two move in step.
+            let xs: Vec<f64> = (0..inputs.len())
+                .map(|j| amplitude * (k as f64 * 0.7 + j as f64).sin())
+                .collect();
+            if !inputs.is_empty() {
+                self.call(slot, "fmi2SetReal", |api, c| unsafe {
+                    (api.set_real)(c, inputs.as_ptr(), inputs.len(), xs.as_ptr())
+                });
+            }
             if self.step(slot, 1e-3) != Some(fmi2Status_fmi2OK) {
                 break;
             }
@@ -244,25 +255,26 @@ impl Master {
     }
 
     fn null_arguments(&mut self, slot: usize) {
-        let r = vr::STRAIN;
-        self.call(slot, "fmi2GetReal", |c| unsafe {
-            fmi2GetReal(c, &r, 1, null_mut())
+        // Any described vr: the NULL value array must be refused before it is looked up.
+        let r = self.fmu.variables().first().map_or(0, |v| v.vr);
+        self.call(slot, "fmi2GetReal", |api, c| unsafe {
+            (api.get_real)(c, &r, 1, null_mut())
         });
-        self.call(slot, "fmi2SetReal", |c| unsafe {
-            fmi2SetReal(c, std::ptr::null(), 1, &0.0)
+        self.call(slot, "fmi2SetReal", |api, c| unsafe {
+            (api.set_real)(c, std::ptr::null(), 1, &0.0)
         });
-        self.call(slot, "fmi2GetReal", |c| unsafe {
-            fmi2GetReal(c, std::ptr::null(), 0, null_mut())
+        self.call(slot, "fmi2GetReal", |api, c| unsafe {
+            (api.get_real)(c, std::ptr::null(), 0, null_mut())
         });
-        self.call(slot, "fmi2GetFMUstate", |c| unsafe {
-            fmi2GetFMUstate(c, null_mut())
+        self.call(slot, "fmi2GetFMUstate", |api, c| unsafe {
+            (api.get_fmu_state)(c, null_mut())
         });
         let mut none: fmi2FMUstate = null_mut();
-        self.call(slot, "fmi2FreeFMUstate", |c| unsafe {
-            fmi2FreeFMUstate(c, &mut none)
+        self.call(slot, "fmi2FreeFMUstate", |api, c| unsafe {
+            (api.free_fmu_state)(c, &mut none)
         });
-        self.call(slot, "fmi2SetFMUstate", |c| unsafe {
-            fmi2SetFMUstate(c, null_mut())
+        self.call(slot, "fmi2SetFMUstate", |api, c| unsafe {
+            (api.set_fmu_state)(c, null_mut())
         });
     }
 }

@@ -5,16 +5,10 @@ use std::ffi::c_char;
 use std::ffi::CString;
 use std::ptr::null_mut;
 
-use flexible_link_piezo::{
-    fmi2DeSerializeFMUstate, fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode,
-    fmi2FreeFMUstate, fmi2FreeInstance, fmi2GetFMUstate, fmi2GetReal, fmi2GetRealStatus,
-    fmi2Instantiate, fmi2SerializeFMUstate, fmi2SerializedFMUstateSize, fmi2SetFMUstate,
-    fmi2SetupExperiment, GUID,
-};
 use fmi_sys::fmi2::*;
 
+use super::api::{Api, FuzzFmu};
 use super::op::{InstanceArguments, ResourceLocation, Slot as SlotIndex};
-use crate::master::OUTPUTS;
 use crate::recorder::{self, Message};
 
 /// What the harness found wrong; the fuzz targets and the regression test panic with it.
@@ -62,9 +56,12 @@ impl Slot {
     }
 }
 
-/// The harness master: up to two instances and the FMU states it holds.
-#[derive(Default)]
+/// The harness master: up to two instances of one FMU and the FMU states it holds.
 pub struct Master {
+    /// The FMU.
+    pub fmu: FuzzFmu,
+    /// Its Real outputs, read after every step.
+    outputs: Vec<u32>,
     pub(super) slots: [Option<Slot>; 2],
     /// States and the slot whose instance made them (the master frees them through it).
     pub(super) states: Vec<(usize, fmi2FMUstate)>,
@@ -73,9 +70,20 @@ pub struct Master {
 }
 
 impl Master {
-    /// No instances, no states.
-    pub fn new() -> Self {
-        Self::default()
+    /// No instances of `fmu`, no states.
+    pub fn new(fmu: FuzzFmu) -> Self {
+        Master {
+            fmu,
+            outputs: fmu.outputs(),
+            slots: [None, None],
+            states: Vec::new(),
+            calls: 0,
+        }
+    }
+
+    /// The FMU's functions.
+    pub(super) fn api(&self) -> Api {
+        self.fmu.api
     }
 
     /// Whether the slot holds an instance.
@@ -102,7 +110,7 @@ impl Master {
         let functions = recorder::callbacks();
         let name = recorder::unique_name(&format!("fuzz{slot}"));
         let c_name = CString::new(name.as_str()).expect("no NUL in a name");
-        let good_guid = CString::new(GUID).expect("no NUL in the GUID");
+        let good_guid = CString::new(self.fmu.description.guid).expect("no NUL in the GUID");
         let bad_guid = c"{00000000-0000-0000-0000-000000000000}";
         let co_simulation = fmi2Type_fmi2CoSimulation;
         let (name_ptr, fmu_type, guid): (*const c_char, fmi2Type, *const c_char) = match arguments {
@@ -123,9 +131,10 @@ impl Master {
         };
         let errors_before = recorder::errors_on_this_thread();
         self.calls += 1;
+        let instantiate = self.api().instantiate;
         // SAFETY: valid strings (or NULL where the FMU must refuse) and callbacks.
         let c = unsafe {
-            fmi2Instantiate(
+            instantiate(
                 name_ptr,
                 fmu_type,
                 guid,
@@ -151,7 +160,7 @@ impl Master {
         }
         if !should_work {
             // SAFETY: the instance just made.
-            unsafe { fmi2FreeInstance(c) };
+            unsafe { (self.api().free_instance)(c) };
             recorder::forget(&name);
             fail(format!(
                 "fmi2Instantiate ({arguments:?}) accepted invalid arguments"
@@ -205,7 +214,7 @@ impl Master {
         if let Some(s) = self.slots[slot].take() {
             self.calls += 1;
             // SAFETY: a live instance, freed once.
-            unsafe { fmi2FreeInstance(s.c) };
+            unsafe { (self.fmu.api.free_instance)(s.c) };
             recorder::forget(&s.name);
         }
     }
@@ -213,8 +222,8 @@ impl Master {
     /// Frees the master's state `i` through the instance that made it.
     pub(super) fn free_state(&mut self, i: usize) {
         let (owner, mut st) = self.states.swap_remove(i);
-        let status = self.call(owner, "fmi2FreeFMUstate", |c| unsafe {
-            fmi2FreeFMUstate(c, &mut st)
+        let status = self.call(owner, "fmi2FreeFMUstate", |api, c| unsafe {
+            (api.free_fmu_state)(c, &mut st)
         });
         if status != Some(fmi2Status_fmi2OK) || !st.is_null() {
             fail("fmi2FreeFMUstate did not free a state the FMU made".into());
@@ -234,12 +243,12 @@ impl Master {
         &mut self,
         slot: usize,
         func: &str,
-        f: impl FnOnce(fmi2Component) -> fmi2Status,
+        f: impl FnOnce(Api, fmi2Component) -> fmi2Status,
     ) -> Option<fmi2Status> {
         let s = self.slots[slot].as_ref()?;
         let mark = recorder::count(&s.name);
         self.calls += 1;
-        let status = f(s.c);
+        let status = f(self.fmu.api, s.c);
         Some(s.check(func, status, mark))
     }
 
@@ -248,8 +257,8 @@ impl Master {
         let tracked = self.slots[slot].as_ref().expect("a live slot").time;
         let mut t = f64::NAN;
         // Not allowed before initialisation; that refusal is checked like any other.
-        let st = self.call(slot, "fmi2GetRealStatus", |c| unsafe {
-            fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t)
+        let st = self.call(slot, "fmi2GetRealStatus", |api, c| unsafe {
+            (api.get_real_status)(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t)
         });
         if st == Some(fmi2Status_fmi2OK) {
             if !t.is_finite() {
@@ -264,8 +273,8 @@ impl Master {
     /// fmi2GetReal of `vrs`; values returned with fmi2OK must be finite.
     pub(super) fn get_reals(&mut self, slot: usize, vrs: &[u32]) {
         let mut values = vec![f64::NAN; vrs.len()];
-        let st = self.call(slot, "fmi2GetReal", |c| unsafe {
-            fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+        let st = self.call(slot, "fmi2GetReal", |api, c| unsafe {
+            (api.get_real)(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
         });
         if st == Some(fmi2Status_fmi2OK) {
             for (r, x) in vrs.iter().zip(&values) {
@@ -278,7 +287,9 @@ impl Master {
 
     /// Every output, checked finite.
     pub fn get_outputs(&mut self, slot: usize) {
-        self.get_reals(slot, &OUTPUTS);
+        let outputs = std::mem::take(&mut self.outputs);
+        self.get_reals(slot, &outputs);
+        self.outputs = outputs;
     }
 
     /// Gets a state from the slot's instance and checks its serialized round trip.
@@ -288,8 +299,8 @@ impl Master {
             _ => null_mut(),
         };
         let fresh = st.is_null();
-        let status = self.call(slot, "fmi2GetFMUstate", |c| unsafe {
-            fmi2GetFMUstate(c, &mut st)
+        let status = self.call(slot, "fmi2GetFMUstate", |api, c| unsafe {
+            (api.get_fmu_state)(c, &mut st)
         });
         if status == Some(fmi2Status_fmi2OK) && fresh {
             self.states.push((slot, st));
@@ -314,22 +325,48 @@ impl Master {
         }
     }
 
+    /// The slot's current state, serialized (a new state is got, serialized and freed).
+    ///
+    /// # Panics
+    /// If the FMU refuses any of it, naming the FMU.
+    pub fn serialized_state(&mut self, slot: usize) -> Vec<u8> {
+        let before = self.states.len();
+        self.get_state(slot, None);
+        assert_eq!(
+            self.states.len(),
+            before + 2,
+            "{}: fmi2GetFMUstate refused (or its round trip kept no copy)",
+            self.fmu.model_identifier()
+        );
+        let (_, st) = self.states[before];
+        let bytes = self.serialize(slot, st).unwrap_or_else(|| {
+            fail(format!(
+                "{}: a state does not serialize",
+                self.fmu.model_identifier()
+            ))
+        });
+        // Free the state and its round-trip copy, newest first.
+        self.free_state(before + 1);
+        self.free_state(before);
+        bytes
+    }
+
     fn serialize(&mut self, slot: usize, st: fmi2FMUstate) -> Option<Vec<u8>> {
         let mut n = 0usize;
-        let status = self.call(slot, "fmi2SerializedFMUstateSize", |c| unsafe {
-            fmi2SerializedFMUstateSize(c, st, &mut n)
+        let status = self.call(slot, "fmi2SerializedFMUstateSize", |api, c| unsafe {
+            (api.serialized_fmu_state_size)(c, st, &mut n)
         })?;
         if status != fmi2Status_fmi2OK {
             return None;
         }
         let mut bytes = vec![0u8; n];
-        let status = self.call(slot, "fmi2SerializeFMUstate", |c| unsafe {
-            fmi2SerializeFMUstate(c, st, bytes.as_mut_ptr().cast(), n)
+        let status = self.call(slot, "fmi2SerializeFMUstate", |api, c| unsafe {
+            (api.serialize_fmu_state)(c, st, bytes.as_mut_ptr().cast(), n)
         })?;
         // One byte short must be refused (with a log line, checked in `call`).
         if n > 0 {
-            let short = self.call(slot, "fmi2SerializeFMUstate", |c| unsafe {
-                fmi2SerializeFMUstate(c, st, bytes.as_mut_ptr().cast(), n - 1)
+            let short = self.call(slot, "fmi2SerializeFMUstate", |api, c| unsafe {
+                (api.serialize_fmu_state)(c, st, bytes.as_mut_ptr().cast(), n - 1)
             });
             if short == Some(fmi2Status_fmi2OK) {
                 fail("fmi2SerializeFMUstate accepted a buffer one byte short".into());
@@ -341,8 +378,8 @@ impl Master {
     /// Deserializes `bytes` into a new state (kept by the master) if the FMU accepts them.
     pub fn deserialize(&mut self, slot: usize, bytes: &[u8]) -> Option<fmi2FMUstate> {
         let mut st: fmi2FMUstate = null_mut();
-        let status = self.call(slot, "fmi2DeSerializeFMUstate", |c| unsafe {
-            fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut st)
+        let status = self.call(slot, "fmi2DeSerializeFMUstate", |api, c| unsafe {
+            (api.deserialize_fmu_state)(c, bytes.as_ptr().cast(), bytes.len(), &mut st)
         })?;
         if status != fmi2Status_fmi2OK {
             if !st.is_null() {
@@ -356,8 +393,8 @@ impl Master {
 
     /// fmi2SetFMUstate; None without an instance.
     pub(super) fn set_state(&mut self, slot: usize, st: fmi2FMUstate) -> Option<fmi2Status> {
-        self.call(slot, "fmi2SetFMUstate", |c| unsafe {
-            fmi2SetFMUstate(c, st)
+        self.call(slot, "fmi2SetFMUstate", |api, c| unsafe {
+            (api.set_fmu_state)(c, st)
         })
     }
 
@@ -365,22 +402,35 @@ impl Master {
     pub fn step(&mut self, slot: usize, h: f64) -> Option<fmi2Status> {
         self.slots[slot].as_ref()?;
         let t = self.current_time(slot);
-        let status = self.call(slot, "fmi2DoStep", |c| unsafe { fmi2DoStep(c, t, h, 0) });
+        let status = self.call(slot, "fmi2DoStep", |api, c| unsafe {
+            (api.do_step)(c, t, h, 0)
+        });
         if status == Some(fmi2Status_fmi2OK) {
             self.slots[slot].as_mut().expect("live").time = t + h;
         }
         status
     }
 
+    /// fmi2Terminate; None without an instance.
+    pub fn terminate(&mut self, slot: usize) -> Option<fmi2Status> {
+        self.call(slot, "fmi2Terminate", |api, c| unsafe {
+            (api.terminate)(c)
+        })
+    }
+
     /// Setup, enter and exit initialisation with default parameters.
     pub fn initialize(&mut self, slot: usize) -> bool {
         let ok = |s: Option<fmi2Status>| s == Some(fmi2Status_fmi2OK);
-        ok(self.call(slot, "fmi2SetupExperiment", |c| unsafe {
-            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0)
-        })) && ok(self.call(slot, "fmi2EnterInitializationMode", |c| unsafe {
-            fmi2EnterInitializationMode(c)
-        })) && ok(self.call(slot, "fmi2ExitInitializationMode", |c| unsafe {
-            fmi2ExitInitializationMode(c)
-        }))
+        ok(self.call(slot, "fmi2SetupExperiment", |api, c| unsafe {
+            (api.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0)
+        })) && ok(
+            self.call(slot, "fmi2EnterInitializationMode", |api, c| unsafe {
+                (api.enter_initialization_mode)(c)
+            }),
+        ) && ok(
+            self.call(slot, "fmi2ExitInitializationMode", |api, c| unsafe {
+                (api.exit_initialization_mode)(c)
+            }),
+        )
     }
 }

@@ -3,8 +3,8 @@
 //! interesting ones (the description's value references, NaN, ±inf, huge, subnormal …), else
 //! raw, so the fuzzer reaches both the checks and the physics.
 
+use super::api::FuzzFmu;
 use arbitrary::Arbitrary;
-use flexible_link_piezo::{LOG_CATEGORIES, VARIABLES};
 
 /// Which of the master's two instance slots an operation uses.
 #[derive(Arbitrary, Clone, Copy, Debug, PartialEq, Eq)]
@@ -128,17 +128,19 @@ impl Integer {
 /// A value reference.
 #[derive(Arbitrary, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Vr {
-    /// The value reference of `VARIABLES[i % VARIABLES.len()]`.
+    /// The value reference of the FMU's variable `i % count` (description order).
     Described(u8),
     /// Any number (mostly not one of the description's).
     Unknown(u32),
 }
 
 impl Vr {
-    /// The value reference.
-    pub fn value(self) -> u32 {
+    /// The value reference in `fmu` (0 for `Described` if it declares no variable).
+    pub fn value(self, fmu: &FuzzFmu) -> u32 {
+        let table = fmu.variables();
         match self {
-            Vr::Described(i) => VARIABLES[i as usize % VARIABLES.len()].vr,
+            Vr::Described(_) if table.is_empty() => 0,
+            Vr::Described(i) => table[i as usize % table.len()].vr,
             Vr::Unknown(r) => r,
         }
     }
@@ -147,17 +149,19 @@ impl Vr {
 /// A log category name for fmi2SetDebugLogging.
 #[derive(Arbitrary, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LogCategory {
-    /// `LOG_CATEGORIES[i % LOG_CATEGORIES.len()]`.
+    /// The FMU's log category `i % count`.
     Described(u8),
     /// A name the description does not declare.
     Unknown,
 }
 
 impl LogCategory {
-    /// The name.
-    pub fn name(self) -> &'static str {
+    /// The name in `fmu`.
+    pub fn name(self, fmu: &FuzzFmu) -> &'static str {
+        let table = fmu.description.log_categories;
         match self {
-            LogCategory::Described(i) => LOG_CATEGORIES[i as usize % LOG_CATEGORIES.len()],
+            LogCategory::Described(i) if !table.is_empty() => table[i as usize % table.len()],
+            LogCategory::Described(_) => "logAll",
             LogCategory::Unknown => "logNothing",
         }
     }
