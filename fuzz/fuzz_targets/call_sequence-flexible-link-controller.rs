@@ -5,5 +5,11 @@
 #![no_main]
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    testkit::fuzz::call_sequence(testkit::linked_fmu!(flexible_link_controller, flexible_link_controller::fmu::ControllerFmu), data)
+    testkit::fuzz::call_sequence(
+        testkit::linked_fmu!(
+            flexible_link_controller,
+            flexible_link_controller::fmu::ControllerFmu
+        ),
+        data,
+    )
 });

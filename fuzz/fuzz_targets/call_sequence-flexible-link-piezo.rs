@@ -5,5 +5,8 @@
 #![no_main]
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    testkit::fuzz::call_sequence(testkit::linked_fmu!(flexible_link_piezo, flexible_link_piezo::Plant), data)
+    testkit::fuzz::call_sequence(
+        testkit::linked_fmu!(flexible_link_piezo, flexible_link_piezo::Plant),
+        data,
+    )
 });

@@ -5,5 +5,8 @@
 #![no_main]
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    testkit::fuzz::call_sequence(testkit::linked_fmu!(motion_profile, motion_profile::fmu::MotionFmu), data)
+    testkit::fuzz::call_sequence(
+        testkit::linked_fmu!(motion_profile, motion_profile::fmu::MotionFmu),
+        data,
+    )
 });

@@ -4,5 +4,11 @@
 #![no_main]
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    testkit::fuzz::deserialize_state(testkit::linked_fmu!(flexible_link_controller, flexible_link_controller::fmu::ControllerFmu), data)
+    testkit::fuzz::deserialize_state(
+        testkit::linked_fmu!(
+            flexible_link_controller,
+            flexible_link_controller::fmu::ControllerFmu
+        ),
+        data,
+    )
 });

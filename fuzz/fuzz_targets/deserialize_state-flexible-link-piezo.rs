@@ -4,5 +4,8 @@
 #![no_main]
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    testkit::fuzz::deserialize_state(testkit::linked_fmu!(flexible_link_piezo, flexible_link_piezo::Plant), data)
+    testkit::fuzz::deserialize_state(
+        testkit::linked_fmu!(flexible_link_piezo, flexible_link_piezo::Plant),
+        data,
+    )
 });

@@ -4,5 +4,8 @@
 #![no_main]
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    testkit::fuzz::deserialize_state(testkit::linked_fmu!(motion_profile, motion_profile::fmu::MotionFmu), data)
+    testkit::fuzz::deserialize_state(
+        testkit::linked_fmu!(motion_profile, motion_profile::fmu::MotionFmu),
+        data,
+    )
 });
