@@ -9,9 +9,12 @@
 //! - [`physics`]: helpers of the model tests.
 
 pub mod fuzz;
+#[cfg(feature = "plant")]
 pub mod master;
 pub mod packed;
+#[cfg(feature = "plant")]
 pub mod physics;
+#[cfg(feature = "plant")]
 pub mod state_format;
 
 /// The shared master, the packed archives and the conformance suite over every FMU (the
@@ -20,5 +23,6 @@ pub use fmi2_conformance as conformance;
 /// The master's logger and what it recorded (the plant-free crate `fmi2-recorder`).
 pub use fmi2_recorder as recorder;
 
+#[cfg(feature = "plant")]
 pub use master::{Fmu, ERROR, OK, OUTPUTS, PLANT};
 pub use recorder::Message;
