@@ -6,12 +6,12 @@
 //! at fmi2SetReal, and fmi2ExitInitializationMode's refusal (instance kept in initialization
 //! mode) versus its failure (instance in Error).
 
+use fmi2_conformance::{in_process_functions, Fmu, Functions};
 use fmi2_export::fmi_sys::fmi2::*;
 use fmi2_export::{
     export_fmi2, fail, refuse, table_check, Causality, Context, Description, Field, Fields, Model,
     Outcome, Snapshot, Start, Type, Variability, Variable,
 };
-use fmi2_recorder::texts;
 use serde::{Deserialize, Serialize};
 
 const GUID: &str = "{00000000-0000-0000-0000-00000000c1a9}";
@@ -242,83 +242,33 @@ impl Model for Clamp {
 
 export_fmi2!(Clamp);
 
-/// An instance of the clamp, freed on drop (this crate's tests cannot use the shared master
-/// of `fmi2-conformance`, which depends on this crate).
-struct Fmu {
-    c: fmi2Component,
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
-    }
-}
-
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-/// The last message logged under `name`.
-fn last(name: &str) -> String {
-    texts(name).last().cloned().unwrap_or_default()
+/// The clamp's exported functions, for the shared in-process master.
+static FUNCTIONS: Functions = in_process_functions!();
+
+/// An instance of the clamp named after `name` (made unique), logging off.
+fn new_instance(name: &str) -> Fmu {
+    Fmu::instantiate(&FUNCTIONS, GUID, name)
 }
 
-impl Fmu {
-    /// A co-simulation instance named `name`, its messages recorded.
-    fn new(name: &str) -> Fmu {
-        fmi2_recorder::watch(name);
-        let cb = fmi2_recorder::callbacks();
-        let c_name = std::ffi::CString::new(name).unwrap();
-        let guid = std::ffi::CString::new(GUID).unwrap();
-        let res = std::ffi::CString::new("file:///tmp/").unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                c_name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                res.as_ptr(),
-                &cb,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null(), "{:?}", texts(name));
-        Fmu { c }
-    }
+/// The last message `f` logged.
+fn last(f: &Fmu) -> String {
+    f.log().lines().last().unwrap_or_default().to_string()
+}
 
-    fn set_real(&self, vr: u32, x: f64) -> fmi2Status {
-        unsafe { fmi2SetReal(self.c, &vr, 1, &x) }
+/// fmi2SetupExperiment and fmi2EnterInitializationMode, both fmi2OK.
+fn enter(f: &Fmu) {
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(f.c), OK);
     }
+}
 
-    fn set_integer(&self, vr: u32, x: i32) -> fmi2Status {
-        unsafe { fmi2SetInteger(self.c, &vr, 1, &x) }
-    }
-
-    fn get_real(&self, vr: u32) -> f64 {
-        let mut x = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr, 1, &mut x) }, OK);
-        x
-    }
-
-    fn step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { fmi2DoStep(self.c, t, h, 1) }
-    }
-
-    fn enter(&self) {
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!(fmi2EnterInitializationMode(self.c), OK);
-        }
-    }
-
-    fn exit(&self) -> fmi2Status {
-        unsafe { fmi2ExitInitializationMode(self.c) }
-    }
-
-    fn get_integer(&self, r: u32) -> i32 {
-        let mut x = -1;
-        assert_eq!(unsafe { fmi2GetInteger(self.c, &r, 1, &mut x) }, OK);
-        x
-    }
+/// The status of fmi2ExitInitializationMode.
+fn exit(f: &Fmu) -> fmi2Status {
+    unsafe { fmi2ExitInitializationMode(f.c) }
 }
 
 #[test]
@@ -328,8 +278,8 @@ fn the_table_serves_the_description() {
 
 #[test]
 fn every_value_is_read_and_written_through_the_table() {
-    let f = Fmu::new("through");
-    f.enter();
+    let f = new_instance("through");
+    enter(&f);
     assert_eq!(f.set_real(vr::GAIN, 3.0), OK);
     assert_eq!(f.set_real(vr::X, 0.25), OK);
     assert_eq!(f.set_real(vr::HIGH, 4.0), OK);
@@ -346,13 +296,10 @@ fn every_value_is_read_and_written_through_the_table() {
     // The model's reason for refusing a code inside the declared range, after the glue's
     // own refusal of one outside it.
     assert_eq!(f.set_integer(vr::MODE, 3), ERROR);
-    assert_eq!(
-        last("through"),
-        "fmi2SetInteger: mode (vr 6) = 3: is reserved"
-    );
+    assert_eq!(last(&f), "fmi2SetInteger: mode (vr 6) = 3: is reserved");
     assert_eq!(f.set_integer(vr::MODE, 4), ERROR);
     assert_eq!(
-        last("through"),
+        last(&f),
         "fmi2SetInteger: mode (vr 6) = 4 is outside its declared range [1, 3]"
     );
     assert_eq!(f.get_integer(vr::MODE), 2, "unchanged");
@@ -360,11 +307,11 @@ fn every_value_is_read_and_written_through_the_table() {
 
 #[test]
 fn a_real_outside_its_declared_range_is_refused_at_set_naming_variable_value_and_range() {
-    let f = Fmu::new("bounds");
-    f.enter();
+    let f = new_instance("bounds");
+    enter(&f);
     assert_eq!(f.set_real(vr::GAIN, -1.0), ERROR);
     assert_eq!(
-        last("bounds"),
+        last(&f),
         "fmi2SetReal: gain (vr 3) = -1 is outside its declared range [0, 10]"
     );
     // Both bounds are inclusive.
@@ -377,59 +324,59 @@ fn a_real_outside_its_declared_range_is_refused_at_set_naming_variable_value_and
         unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, xs.as_ptr()) },
         ERROR
     );
-    assert!(last("bounds").contains("gain (vr 3) = 10.5 is outside"));
+    assert!(last(&f).contains("gain (vr 3) = 10.5 is outside"));
     assert_eq!(f.get_real(vr::X), 0.0);
     assert_eq!(f.get_real(vr::GAIN), 10.0);
     // The same check once initialisation has ended (gain is tunable).
-    assert_eq!(f.exit(), OK);
+    assert_eq!(exit(&f), OK);
     assert_eq!(f.set_real(vr::GAIN, 11.0), ERROR);
-    assert!(last("bounds").contains("gain (vr 3) = 11 is outside its declared range"));
+    assert!(last(&f).contains("gain (vr 3) = 11 is outside its declared range"));
 }
 
 #[test]
 fn a_refusal_at_exit_initialization_keeps_initialization_mode_for_a_retry() {
-    let f = Fmu::new("retry");
-    f.enter();
+    let f = new_instance("retry");
+    enter(&f);
     assert_eq!(f.set_real(vr::LOW, 2.0), OK);
-    assert_eq!(f.exit(), ERROR);
+    assert_eq!(exit(&f), ERROR);
     assert_eq!(
-        last("retry"),
+        last(&f),
         "fmi2ExitInitializationMode: low = 2 must be below high = 1"
     );
     assert_eq!(f.step(0.0, 0.5), ERROR);
     assert_eq!(
-        last("retry"),
+        last(&f),
         "fmi2DoStep: not allowed in state InitializationMode"
     );
     // The master fixes the value named and ends initialisation.
     assert_eq!(f.set_real(vr::HIGH, 3.0), OK);
-    assert_eq!(f.exit(), OK);
+    assert_eq!(exit(&f), OK);
     assert_eq!(f.step(0.0, 0.5), OK);
 }
 
 #[test]
 fn a_failure_at_exit_initialization_puts_the_instance_in_error() {
-    let f = Fmu::new("broken");
-    f.enter();
+    let f = new_instance("broken");
+    enter(&f);
     let on = fmi2True as fmi2Boolean;
     assert_eq!(unsafe { fmi2SetBoolean(f.c, &vr::BROKEN, 1, &on) }, OK);
-    assert_eq!(f.exit(), ERROR);
+    assert_eq!(exit(&f), ERROR);
     assert_eq!(
-        last("broken"),
+        last(&f),
         "fmi2ExitInitializationMode: broken = true: the model cannot start"
     );
-    assert_eq!(f.exit(), ERROR);
+    assert_eq!(exit(&f), ERROR);
     assert_eq!(
-        last("broken"),
+        last(&f),
         "fmi2ExitInitializationMode: not allowed in state Error"
     );
 }
 
 #[test]
 fn an_input_rate_is_used_until_the_input_is_set_again() {
-    let f = Fmu::new("rate");
-    f.enter();
-    assert_eq!(f.exit(), OK);
+    let f = new_instance("rate");
+    enter(&f);
+    assert_eq!(exit(&f), OK);
     assert_eq!(f.set_real(vr::X, 1.0), OK);
     let (order, rate) = (1, 0.5);
     assert_eq!(
@@ -448,7 +395,7 @@ fn an_input_rate_is_used_until_the_input_is_set_again() {
         ERROR
     );
     assert_eq!(
-        last("rate"),
+        last(&f),
         "fmi2SetRealInputDerivatives: gain (vr 3) is not a Real input"
     );
 }

@@ -387,7 +387,11 @@ impl From<&Variable> for Var {
             vr: v.vr,
             ty: v.ty,
             causality: v.causality,
-            min: v.min,
+            // The glue keeps every bound as an f64; an Integer's is a whole number in i32.
+            min: match v.ty {
+                Type::Integer => v.min.map(|m| m as i32),
+                _ => None,
+            },
         }
     }
 }
