@@ -51,8 +51,8 @@ cargo test --workspace --release
 say "cargo fmu build"
 cargo fmu build
 
-# Leak checks under valgrind and RSS over a 1-hour simulated run, reduced (the full run's Model II
-# cycles add ~2 min: bash scripts/memcheck.sh).
+# Leak checks under valgrind of every FMU and RSS over a 1-hour simulated run, reduced (800
+# instance cycles per FMU instead of the full run's 10 000: bash scripts/memcheck.sh).
 say "scripts/memcheck.sh --quick"
 bash scripts/memcheck.sh --quick
 
