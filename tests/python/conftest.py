@@ -22,6 +22,8 @@ from fmpy.fmi2 import (
 )
 from fmpy.logging import addLoggerProxy
 
+from flexlink_piezo.moves import CycloidalMove
+
 REPO = Path(__file__).resolve().parents[2]
 
 # The closed-loop scenario of the paper: P control E = (Kp / d1) * strain at 1 kHz.
@@ -32,18 +34,19 @@ MOVE_TIME = 0.5  # s
 THETA_F = np.pi / 2
 
 
+#: The tests' move: the package's one cycloid (flexlink_piezo.moves, itself tested against the
+#: motion crate's in test_moves.py).
+CYCLOID = CycloidalMove(THETA_F, MOVE_TIME)
+
+
 def cycloidal_acceleration(t):
-    """theta''(t) = (2 pi theta_f / T^2) sin(2 pi t / T) for t < T, then 0: rest to rest through theta_f."""
-    t = np.asarray(t, dtype=float)
-    a = 2 * np.pi * THETA_F / MOVE_TIME**2 * np.sin(2 * np.pi * t / MOVE_TIME)
-    return np.where((t >= 0) & (t < MOVE_TIME), a, 0.0)
+    """theta''(t) of the cycloidal quarter turn in MOVE_TIME, at one time or an array of them."""
+    return CYCLOID.accelerations(np.asarray(t, dtype=float))
 
 
 def cycloidal_speed(t):
-    """The exact integral of cycloidal_acceleration: (theta_f / T)(1 - cos(2 pi t / T)) for t < T."""
-    t = np.asarray(t, dtype=float)
-    w = THETA_F / MOVE_TIME * (1 - np.cos(2 * np.pi * t / MOVE_TIME))
-    return np.where(t < MOVE_TIME, w, 0.0)
+    """theta'(t) of the same move."""
+    return CYCLOID.speeds(np.asarray(t, dtype=float))
 
 
 def _target_dir():
