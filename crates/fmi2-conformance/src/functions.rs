@@ -5,46 +5,67 @@
 
 use fmi_sys::fmi2::*;
 
-/// Every function of the FMI 2.0 common and Co-Simulation interfaces, as fmi-sys types them
-/// (`Option`: a library may lack one; [`Functions::missing`] names those).
-#[allow(non_snake_case, missing_docs)] // the fields are the FMI functions' own names
-#[derive(Clone, Copy, Debug)]
-pub struct Functions {
-    pub fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE,
-    pub fmi2GetVersion: fmi2GetVersionTYPE,
-    pub fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE,
-    pub fmi2Instantiate: fmi2InstantiateTYPE,
-    pub fmi2FreeInstance: fmi2FreeInstanceTYPE,
-    pub fmi2SetupExperiment: fmi2SetupExperimentTYPE,
-    pub fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE,
-    pub fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE,
-    pub fmi2Terminate: fmi2TerminateTYPE,
-    pub fmi2Reset: fmi2ResetTYPE,
-    pub fmi2GetReal: fmi2GetRealTYPE,
-    pub fmi2GetInteger: fmi2GetIntegerTYPE,
-    pub fmi2GetBoolean: fmi2GetBooleanTYPE,
-    pub fmi2GetString: fmi2GetStringTYPE,
-    pub fmi2SetReal: fmi2SetRealTYPE,
-    pub fmi2SetInteger: fmi2SetIntegerTYPE,
-    pub fmi2SetBoolean: fmi2SetBooleanTYPE,
-    pub fmi2SetString: fmi2SetStringTYPE,
-    pub fmi2GetFMUstate: fmi2GetFMUstateTYPE,
-    pub fmi2SetFMUstate: fmi2SetFMUstateTYPE,
-    pub fmi2FreeFMUstate: fmi2FreeFMUstateTYPE,
-    pub fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE,
-    pub fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE,
-    pub fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE,
-    pub fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE,
-    pub fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE,
-    pub fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE,
-    pub fmi2DoStep: fmi2DoStepTYPE,
-    pub fmi2CancelStep: fmi2CancelStepTYPE,
-    pub fmi2GetStatus: fmi2GetStatusTYPE,
-    pub fmi2GetRealStatus: fmi2GetRealStatusTYPE,
-    pub fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
-    pub fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
-    pub fmi2GetStringStatus: fmi2GetStringStatusTYPE,
+/// Hands the one list of the FMI 2.0 common and Co-Simulation functions, `name: fmi-sys type`
+/// pairs, to the macro named by its argument: the table's fields, its fill from a linked FMU
+/// and from a loaded library, and its check for missing symbols all expand it, so a function
+/// is named once.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! with_fmi2_functions {
+    ($($callback:tt)+) => {
+        $($callback)+! {
+            fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE,
+            fmi2GetVersion: fmi2GetVersionTYPE,
+            fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE,
+            fmi2Instantiate: fmi2InstantiateTYPE,
+            fmi2FreeInstance: fmi2FreeInstanceTYPE,
+            fmi2SetupExperiment: fmi2SetupExperimentTYPE,
+            fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE,
+            fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE,
+            fmi2Terminate: fmi2TerminateTYPE,
+            fmi2Reset: fmi2ResetTYPE,
+            fmi2GetReal: fmi2GetRealTYPE,
+            fmi2GetInteger: fmi2GetIntegerTYPE,
+            fmi2GetBoolean: fmi2GetBooleanTYPE,
+            fmi2GetString: fmi2GetStringTYPE,
+            fmi2SetReal: fmi2SetRealTYPE,
+            fmi2SetInteger: fmi2SetIntegerTYPE,
+            fmi2SetBoolean: fmi2SetBooleanTYPE,
+            fmi2SetString: fmi2SetStringTYPE,
+            fmi2GetFMUstate: fmi2GetFMUstateTYPE,
+            fmi2SetFMUstate: fmi2SetFMUstateTYPE,
+            fmi2FreeFMUstate: fmi2FreeFMUstateTYPE,
+            fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE,
+            fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE,
+            fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE,
+            fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE,
+            fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE,
+            fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE,
+            fmi2DoStep: fmi2DoStepTYPE,
+            fmi2CancelStep: fmi2CancelStepTYPE,
+            fmi2GetStatus: fmi2GetStatusTYPE,
+            fmi2GetRealStatus: fmi2GetRealStatusTYPE,
+            fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
+            fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
+            fmi2GetStringStatus: fmi2GetStringStatusTYPE
+        }
+    };
 }
+
+/// The table's definition, from the list.
+macro_rules! define_functions {
+    ($($f:ident: $t:ident),*) => {
+        /// Every function of the FMI 2.0 common and Co-Simulation interfaces, as fmi-sys types
+        /// them (`Option`: a library may lack one; [`Functions::missing`] names those).
+        #[allow(non_snake_case, missing_docs)] // the fields are the FMI functions' own names
+        #[derive(Clone, Copy, Debug)]
+        pub struct Functions {
+            $(pub $f: $t,)*
+        }
+    };
+}
+
+with_fmi2_functions!(define_functions);
 
 /// Calls `$f` of a [`Functions`] table: `fmi!(table.fmi2DoStep)(c, t, h, 1)`.
 ///
@@ -65,42 +86,16 @@ macro_rules! fmi {
 #[macro_export]
 macro_rules! in_process_functions {
     () => {
-        $crate::Functions {
-            fmi2GetTypesPlatform: Some(fmi2GetTypesPlatform),
-            fmi2GetVersion: Some(fmi2GetVersion),
-            fmi2SetDebugLogging: Some(fmi2SetDebugLogging),
-            fmi2Instantiate: Some(fmi2Instantiate),
-            fmi2FreeInstance: Some(fmi2FreeInstance),
-            fmi2SetupExperiment: Some(fmi2SetupExperiment),
-            fmi2EnterInitializationMode: Some(fmi2EnterInitializationMode),
-            fmi2ExitInitializationMode: Some(fmi2ExitInitializationMode),
-            fmi2Terminate: Some(fmi2Terminate),
-            fmi2Reset: Some(fmi2Reset),
-            fmi2GetReal: Some(fmi2GetReal),
-            fmi2GetInteger: Some(fmi2GetInteger),
-            fmi2GetBoolean: Some(fmi2GetBoolean),
-            fmi2GetString: Some(fmi2GetString),
-            fmi2SetReal: Some(fmi2SetReal),
-            fmi2SetInteger: Some(fmi2SetInteger),
-            fmi2SetBoolean: Some(fmi2SetBoolean),
-            fmi2SetString: Some(fmi2SetString),
-            fmi2GetFMUstate: Some(fmi2GetFMUstate),
-            fmi2SetFMUstate: Some(fmi2SetFMUstate),
-            fmi2FreeFMUstate: Some(fmi2FreeFMUstate),
-            fmi2SerializedFMUstateSize: Some(fmi2SerializedFMUstateSize),
-            fmi2SerializeFMUstate: Some(fmi2SerializeFMUstate),
-            fmi2DeSerializeFMUstate: Some(fmi2DeSerializeFMUstate),
-            fmi2GetDirectionalDerivative: Some(fmi2GetDirectionalDerivative),
-            fmi2SetRealInputDerivatives: Some(fmi2SetRealInputDerivatives),
-            fmi2GetRealOutputDerivatives: Some(fmi2GetRealOutputDerivatives),
-            fmi2DoStep: Some(fmi2DoStep),
-            fmi2CancelStep: Some(fmi2CancelStep),
-            fmi2GetStatus: Some(fmi2GetStatus),
-            fmi2GetRealStatus: Some(fmi2GetRealStatus),
-            fmi2GetIntegerStatus: Some(fmi2GetIntegerStatus),
-            fmi2GetBooleanStatus: Some(fmi2GetBooleanStatus),
-            fmi2GetStringStatus: Some(fmi2GetStringStatus),
-        }
+        $crate::with_fmi2_functions!($crate::in_process_table)
+    };
+}
+
+/// The body of [`in_process_functions!`]: every listed function, as found where it is invoked.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! in_process_table {
+    ($($f:ident: $t:ident),*) => {
+        $crate::Functions { $($f: Some($f),)* }
     };
 }
 
@@ -108,92 +103,22 @@ impl Functions {
     /// The functions of a library fmi-sys loaded (`None` for a symbol it lacks).
     pub fn from_binding(b: &Fmi2Binding) -> Functions {
         macro_rules! take {
-            ($($f:ident),*) => {
+            ($($f:ident: $t:ident),*) => {
                 Functions { $($f: b.$f.as_ref().ok().copied(),)* }
             };
         }
-        take!(
-            fmi2GetTypesPlatform,
-            fmi2GetVersion,
-            fmi2SetDebugLogging,
-            fmi2Instantiate,
-            fmi2FreeInstance,
-            fmi2SetupExperiment,
-            fmi2EnterInitializationMode,
-            fmi2ExitInitializationMode,
-            fmi2Terminate,
-            fmi2Reset,
-            fmi2GetReal,
-            fmi2GetInteger,
-            fmi2GetBoolean,
-            fmi2GetString,
-            fmi2SetReal,
-            fmi2SetInteger,
-            fmi2SetBoolean,
-            fmi2SetString,
-            fmi2GetFMUstate,
-            fmi2SetFMUstate,
-            fmi2FreeFMUstate,
-            fmi2SerializedFMUstateSize,
-            fmi2SerializeFMUstate,
-            fmi2DeSerializeFMUstate,
-            fmi2GetDirectionalDerivative,
-            fmi2SetRealInputDerivatives,
-            fmi2GetRealOutputDerivatives,
-            fmi2DoStep,
-            fmi2CancelStep,
-            fmi2GetStatus,
-            fmi2GetRealStatus,
-            fmi2GetIntegerStatus,
-            fmi2GetBooleanStatus,
-            fmi2GetStringStatus
-        )
+        with_fmi2_functions!(take)
     }
 
     /// The names of the functions the table lacks (empty for a complete Co-Simulation FMU).
     pub fn missing(&self) -> Vec<&'static str> {
         let mut out = Vec::new();
         macro_rules! check {
-            ($($f:ident),*) => {
+            ($($f:ident: $t:ident),*) => {
                 $(if self.$f.is_none() { out.push(stringify!($f)); })*
             };
         }
-        check!(
-            fmi2GetTypesPlatform,
-            fmi2GetVersion,
-            fmi2SetDebugLogging,
-            fmi2Instantiate,
-            fmi2FreeInstance,
-            fmi2SetupExperiment,
-            fmi2EnterInitializationMode,
-            fmi2ExitInitializationMode,
-            fmi2Terminate,
-            fmi2Reset,
-            fmi2GetReal,
-            fmi2GetInteger,
-            fmi2GetBoolean,
-            fmi2GetString,
-            fmi2SetReal,
-            fmi2SetInteger,
-            fmi2SetBoolean,
-            fmi2SetString,
-            fmi2GetFMUstate,
-            fmi2SetFMUstate,
-            fmi2FreeFMUstate,
-            fmi2SerializedFMUstateSize,
-            fmi2SerializeFMUstate,
-            fmi2DeSerializeFMUstate,
-            fmi2GetDirectionalDerivative,
-            fmi2SetRealInputDerivatives,
-            fmi2GetRealOutputDerivatives,
-            fmi2DoStep,
-            fmi2CancelStep,
-            fmi2GetStatus,
-            fmi2GetRealStatus,
-            fmi2GetIntegerStatus,
-            fmi2GetBooleanStatus,
-            fmi2GetStringStatus
-        );
+        with_fmi2_functions!(check);
         out
     }
 }
