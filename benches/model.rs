@@ -8,7 +8,7 @@
 
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion};
 use flexible_link_piezo::model::{FlexibleLink, Inputs, LinkState, Parameters};
-use motion_profile::{Profile, Shape};
+use motion_laws::{Profile, Shape};
 use std::f64::consts::FRAC_PI_2;
 
 /// The communication step of the run cases [s].

@@ -3,7 +3,7 @@
 //! independent full-order Newmark integration.
 
 use flexible_link_piezo::model::*;
-use motion_profile::{Profile, Shape};
+use motion_laws::{Profile, Shape};
 use nalgebra::DVector;
 use std::f64::consts::FRAC_PI_2;
 use testkit::physics::{run, uniform_beam};

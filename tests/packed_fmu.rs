@@ -9,7 +9,7 @@
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
-use motion_profile::{Profile, Shape};
+use motion_laws::{Profile, Shape};
 use std::io::{Read, Write};
 use std::sync::Mutex;
 use testkit::packed::{packed_fmu, workspace_dir};

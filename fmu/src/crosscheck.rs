@@ -21,7 +21,7 @@
 
 use crate::importer::{Fmu, Instance};
 use fmi2_description::ModelDescription;
-use motion_profile::{Profile, Shape};
+use motion_laws::{Profile, Shape};
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

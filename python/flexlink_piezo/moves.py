@@ -1,6 +1,6 @@
 """Rest-to-rest motor moves: the prescribed hub motion that drives the plant's motor_acceleration.
 
-The closed forms mirror the Rust motion crate's (`fmus/motion-profile/src/profile.rs`, the
+The closed forms mirror the Rust motion crate's (`crates/motion-laws/src/profile.rs`, the
 MotionProfile FMU's and the demo's one definition): the same cycloid, bang-bang and trapezoid,
 checked against values the demo writes to results.json (tests/python/test_moves.py).
 

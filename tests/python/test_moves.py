@@ -1,4 +1,4 @@
-"""`flexlink_piezo.moves` against the Rust motion crate (`motion_profile::Profile`, what the
+"""`flexlink_piezo.moves` against the Rust motion crate (`motion_laws::Profile`, what the
 MotionProfile FMU and the demo compute): the demo writes each shape sampled at times across the
 move and beyond its ends to results.json; the Python closed forms must give the same θ, θ̇, θ̈ and
 step means. And closed-form truths that hold whichever implementation is right."""

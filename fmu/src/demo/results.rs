@@ -184,7 +184,7 @@ impl RunFigures {
     }
 }
 
-/// A profile sampled at given times, by the motion crate (`motion_profile::Profile`).
+/// A profile sampled at given times, by the motion crate (`motion_laws::Profile`).
 #[derive(Serialize, Clone, Debug)]
 pub struct ProfileSamples {
     /// "cycloidal", "bang-bang" or "trapezoidal".

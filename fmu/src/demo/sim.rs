@@ -88,7 +88,7 @@ pub struct Trace {
 
 /// Steps the FMU from 0 to at most `t_max` at 1 kHz, open loop, holding θ̈ = `held(t)` over each
 /// step [t, t + H]: for a motion profile its exact mean over the step
-/// ([`motion_profile::Profile::average_acceleration`], what the MotionProfile FMU hands out), so
+/// ([`motion_laws::Profile::average_acceleration`], what the MotionProfile FMU hands out), so
 /// θ̇ is exact at every communication point. Closed loops run through the three FMUs
 /// ([`super::system`]).
 pub fn simulate(

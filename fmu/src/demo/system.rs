@@ -41,13 +41,13 @@ pub struct Move {
 impl Move {
     /// The move as the motion crate's closed form (what the MotionProfile FMU computes), for
     /// runs that hold its exact step means without the FMU.
-    pub fn closed_form(&self) -> Result<motion_profile::Profile, String> {
+    pub fn closed_form(&self) -> Result<motion_laws::Profile, String> {
         let shape = match self.profile {
-            1 => motion_profile::Shape::Cycloidal,
-            2 => motion_profile::Shape::BangBang,
+            1 => motion_laws::Shape::Cycloidal,
+            2 => motion_laws::Shape::BangBang,
             p => return Err(format!("Move::closed_form: no profile code {p} (1 or 2)")),
         };
-        motion_profile::Profile::new(shape, self.angle, self.duration, 0.0)
+        motion_laws::Profile::new(shape, self.angle, self.duration, 0.0)
             .map_err(|e| format!("Move::closed_form ({}): {e}", self.key))
     }
 }

@@ -12,7 +12,7 @@ use fmi2_export::{fail, refuse, Context, Description, Field, Fields, Model, Outc
 use serde::{Deserialize, Serialize};
 
 use crate::description::vr;
-use crate::law::{ControlError, Controller, ControllerParameters, ControllerState, Law};
+use control_laws::{ControlError, Controller, ControllerParameters, ControllerState, Law};
 
 /// The model's part of an FMU state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

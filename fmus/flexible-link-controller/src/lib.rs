@@ -1,20 +1,13 @@
-//! Sampled-data vibration control of the flexible link: the P law of the paper, a band-limited
-//! strain-rate law and positive position feedback (PPF), each E = f(ε) at the controller's own
-//! sample period, clamped to the driver's limits.
+//! The FlexibleLinkController FMU: the sampled [`Controller`](control_laws::Controller) of
+//! `control-laws` (P, band-limited strain-rate and PPF laws at the controller's own sample
+//! period) as an FMI 2.0 Co-Simulation FMU over the generic glue (`fmi2-export`).
 //!
-//! - [`filter`]: second-order filters and their Tustin discretisation, prewarped at the filter's
-//!   frequency;
-//! - [`law`]: the laws, their parameters and the sampled [`Controller`];
-//! - [`fmu`]: the FlexibleLinkController FMU, a `fmi2_export::Model` exported by the glue.
-
-pub mod filter;
-pub mod law;
-
-pub use filter::{Biquad, BiquadState, ContinuousSecondOrder};
-pub use law::{
-    samples_in, ControlError, Controller, ControllerParameters, ControllerState, Law,
-    MAX_SAMPLES_PER_STEP,
-};
+//! - [`description`]: what build.rs generated from the crate's `modelDescription.xml`;
+//! - [`fmu`]: the model, a `fmi2_export::Model`, and its field table.
+//!
+//! The crate root is the FMU's surface for Rust callers (its tests, the in-process master):
+//! the exported `fmi2…` functions. The laws themselves are the library's, so any other binary
+//! takes them from `control-laws` and links no FMU crate.
 
 pub mod description {
     //! The GUID, model identifier, log categories, value references, variable table and the
@@ -25,12 +18,4 @@ pub mod description {
 }
 pub mod fmu;
 
-pub mod exports {
-    //! The exported FMI 2.0 functions, re-exported at the crate root. They live in a module of
-    //! their own so that, with one codegen unit per module (the workspace's release profile
-    //! sets it for this crate), their object holds nothing the library code needs: a test
-    //! binary that links this crate beside another FMU crate, each exporting the same `fmi2…`
-    //! symbols, then links only one crate's exports.
-    fmi2_export::export_fmi2!(crate::fmu::ControllerFmu);
-}
-pub use exports::*;
+fmi2_export::export_fmi2!(crate::fmu::ControllerFmu);

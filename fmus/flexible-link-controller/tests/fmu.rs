@@ -4,6 +4,7 @@
 //! by name. What every FMU must do (phases, types, ranges, non-finite values, FMU states,
 //! threads, handles) is the conformance suite's, crates/fmi2-conformance.
 
+use control_laws::{Controller, ControllerParameters, Law};
 use flexible_link_controller::description::{vr, GUID};
 use flexible_link_controller::*;
 use fmi2_conformance::{in_process_functions, Fmu, Functions, ERROR, OK};

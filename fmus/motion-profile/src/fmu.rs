@@ -16,7 +16,7 @@ use fmi2_export::{
 use serde::{Deserialize, Serialize};
 
 use crate::description::vr;
-use crate::profile::{Profile, Shape};
+use motion_laws::{Profile, Shape};
 
 /// The parameters, as set; also the model's part of an FMU state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -1,16 +1,12 @@
-//! Rest-to-rest profiles of the motor angle θ(t), in closed form.
+//! The MotionProfile FMU: the rest-to-rest moves of `motion-laws` (cycloidal, bang-bang,
+//! trapezoidal) as an FMI 2.0 Co-Simulation FMU over the generic glue (`fmi2-export`).
 //!
-//! A profile turns the motor by `angle` in `duration` seconds from `start_time` on, starting
-//! and ending at rest. Besides θ, θ̇ and θ̈ at any instant, [`Profile::average_acceleration`]
-//! gives the mean of θ̈ over an interval, (θ̇(t + h) − θ̇(t))/h: a plant that integrates a
-//! θ̈ held over [t, t + h] then reaches the profile's θ̇ exactly at every communication point,
-//! whatever the profile's discontinuities inside the step.
+//! - [`description`]: what build.rs generated from the crate's `modelDescription.xml`;
+//! - [`fmu`]: the model, a `fmi2_export::Model`, and its field table.
 //!
-//! [`fmu`] is the MotionProfile FMU, a `fmi2_export::Model` exported by the glue.
-
-pub mod profile;
-
-pub use profile::{Kinematics, Profile, ProfileError, Shape};
+//! The crate root is the FMU's surface for Rust callers (its tests, the in-process master):
+//! the exported `fmi2…` functions. The closed forms themselves are the library's, so any
+//! other binary takes them from `motion-laws` and links no FMU crate.
 
 pub mod description {
     //! The GUID, model identifier, log categories, value references, variable table and the
@@ -23,12 +19,4 @@ pub mod description {
 }
 pub mod fmu;
 
-pub mod exports {
-    //! The exported FMI 2.0 functions, re-exported at the crate root. They live in a module of
-    //! their own so that, with one codegen unit per module (the workspace's release profile
-    //! sets it for this crate), their object holds nothing the library code needs: a test
-    //! binary that links this crate beside another FMU crate, each exporting the same `fmi2…`
-    //! symbols, then links only one crate's exports.
-    fmi2_export::export_fmi2!(crate::fmu::MotionFmu);
-}
-pub use exports::*;
+fmi2_export::export_fmi2!(crate::fmu::MotionFmu);

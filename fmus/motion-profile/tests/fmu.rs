@@ -6,6 +6,7 @@
 //! crates/fmi2-conformance.
 
 use fmi2_conformance::{in_process_functions, Fmu, Functions, ERROR, OK};
+use motion_laws::{Profile, Shape};
 use motion_profile::description::{vr, GUID};
 use motion_profile::*;
 

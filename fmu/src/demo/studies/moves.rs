@@ -295,9 +295,9 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
 }
 
 /// The motion crate's three shapes sampled across a move and beyond its ends, for the Python
-/// mirror's test (`flexlink_piezo.moves` against `motion_profile::Profile`).
+/// mirror's test (`flexlink_piezo.moves` against `motion_laws::Profile`).
 pub(super) fn profile_samples() -> Result<Vec<ProfileSamples>, String> {
-    use motion_profile::{Profile, Shape};
+    use motion_laws::{Profile, Shape};
     let (angle, duration, h) = (paper::MOVE_ANGLE, 0.3, H);
     // Times from before the start to after the end, off the step grid, and the switch instants.
     let mut t: Vec<f64> = (0..=70).map(|i| -0.01 + i as f64 * 0.00471).collect();

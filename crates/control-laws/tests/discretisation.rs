@@ -3,7 +3,7 @@
 //! (and F itself at the prewarp frequency); the step response converges to the closed form at
 //! second order in T; the controller's output is the law's formula, clamped.
 
-use flexible_link_controller::{
+use control_laws::{
     Biquad, BiquadState, ContinuousSecondOrder, Controller, ControllerParameters, Law,
 };
 use std::f64::consts::PI;
@@ -184,7 +184,7 @@ fn bad_values_are_refused_by_name() {
 
 #[test]
 fn a_step_runs_whole_samples_or_is_refused() {
-    use flexible_link_controller::samples_in;
+    use control_laws::samples_in;
     assert_eq!(samples_in(1e-3, 1e-3).unwrap(), 1);
     assert_eq!(samples_in(0.01, 1e-3).unwrap(), 10);
     // 0.1 + 0.2 style rounding of a master's summed steps is accepted.

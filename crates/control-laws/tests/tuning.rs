@@ -1,12 +1,12 @@
 //! The tuning, measured with the plant in the loop (Table I values, 90° bang-bang move in
 //! 0.3 s, 1 kHz, |E| ≤ 150 V, d1 = 1e-3 N·m/V). The targets are the specification, so they are
-//! asserted; `cargo test -p flexible-link-controller --test tuning -- --nocapture` prints the
+//! asserted; `cargo test -p control-laws --test tuning -- --nocapture` prints the
 //! whole table.
 
 mod common;
 
 use common::*;
-use flexible_link_controller::{ControllerParameters, Law};
+use control_laws::{ControllerParameters, Law};
 use flexible_link_model::Parameters;
 use std::f64::consts::PI;
 
@@ -61,7 +61,7 @@ fn measure(plant: &Parameters, c: Option<&ControllerParameters>, delay: usize) -
     let run = simulate(plant, c, &bang_bang_move(), 25.0, delay);
     // The same move at 1/100 of the angle keeps the driver out of saturation: the loop is
     // then linear and its log decrement must agree with the eigenvalues.
-    let small = motion_profile::Profile::new(motion_profile::Shape::BangBang, PI / 200.0, 0.3, 0.0)
+    let small = motion_laws::Profile::new(motion_laws::Shape::BangBang, PI / 200.0, 0.3, 0.0)
         .expect("move");
     let small_run = simulate(plant, c, &small, 6.0, delay);
     let (zeta_eig, radius) = match c {

@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use flexible_link_controller::{ControllerParameters, Law};
+use control_laws::{ControllerParameters, Law};
 
 fn law(law: Law, gain: f64) -> ControllerParameters {
     ControllerParameters {

@@ -5,9 +5,9 @@
 
 #![allow(dead_code)] // each test file uses its own part of this
 
-use flexible_link_controller::{Controller, ControllerParameters, ControllerState};
+use control_laws::{Controller, ControllerParameters, ControllerState};
 use flexible_link_model::{FlexibleLink, Inputs, LinkState, Parameters};
-use motion_profile::{Profile, Shape};
+use motion_laws::{Profile, Shape};
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 

@@ -2,7 +2,7 @@
 //! rest at both ends, symmetry, peak values from the textbook formulas, θ̇ as the derivative
 //! of θ and θ̈ as that of θ̇ (central differences), and the exactness of the step averages.
 
-use motion_profile::{Profile, Shape};
+use motion_laws::{Profile, Shape};
 use std::f64::consts::PI;
 
 const ANGLE: f64 = PI / 2.0;
@@ -160,7 +160,7 @@ fn sum_of_averages_is_the_speed_change_to_1e_15() {
 
 #[test]
 fn bad_values_are_refused_by_name() {
-    let msg = |r: Result<Profile, motion_profile::ProfileError>| r.unwrap_err().to_string();
+    let msg = |r: Result<Profile, motion_laws::ProfileError>| r.unwrap_err().to_string();
     assert!(msg(Profile::new(Shape::Cycloidal, f64::NAN, 1.0, 0.0)).starts_with("angle = NaN"));
     assert!(msg(Profile::new(Shape::Cycloidal, 1.0, 0.0, 0.0)).starts_with("duration = 0"));
     assert!(msg(Profile::new(Shape::BangBang, 1.0, -1.0, 0.0)).starts_with("duration = -1"));
