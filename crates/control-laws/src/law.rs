@@ -133,6 +133,30 @@ pub enum ControlError {
     /// A non-finite strain sample.
     #[error("strain = {0} is not finite")]
     NonFiniteStrain(f64),
+    /// A non-finite input sample other than the strain.
+    #[error("{name} = {value} is not finite")]
+    NonFiniteInput {
+        /// The FMU name of the input.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A servo design whose sampled loop is unstable (docs of [`crate::servo`]).
+    #[error(
+        "bandwidth = {bandwidth} Hz with damping_ratio = {damping_ratio} makes the sampled loop \
+         unstable at sample_period = {period} s: 2π·bandwidth·sample_period must stay below \
+         min(4·damping_ratio, 1/damping_ratio) = {limit}"
+    )]
+    UnstableSampledLoop {
+        /// The loop's bandwidth [Hz].
+        bandwidth: f64,
+        /// Its damping ratio [1].
+        damping_ratio: f64,
+        /// The sample period [s].
+        period: f64,
+        /// min(4ζ, 1/ζ), the bound on ωb·T.
+        limit: f64,
+    },
     /// A communication step that is not a whole multiple of the sample period.
     #[error(
         "communication step {step} s is not a whole multiple of sample_period = {period} s \

@@ -3,7 +3,10 @@
 //! the cross-check files beside them), so no test runs a stale archive;
 //! `FLEXIBLE_LINK_PIEZO_FMU` names a given `.fmu` instead.
 
+// The plant-bound part only: the fuzz targets build testkit without the plant.
+#[cfg(feature = "plant")]
 use std::path::{Path, PathBuf};
+#[cfg(feature = "plant")]
 use std::sync::OnceLock;
 
 pub use fmi2_conformance::packed::{target_dir, workspace_dir};
@@ -12,6 +15,7 @@ pub use fmi2_conformance::packed::{target_dir, workspace_dir};
 ///
 /// # Panics
 /// If cargo cannot be run, the build fails or it wrote no archive.
+#[cfg(feature = "plant")]
 pub fn packed_fmu() -> &'static Path {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| match std::env::var_os("FLEXIBLE_LINK_PIEZO_FMU") {

@@ -1,0 +1,88 @@
+//! The servo's field table against its description, and the checks of its parameters that the
+//! description's bounds cannot make, through the exported functions: a value outside its
+//! declared range refused at the set call; zero values and an unstable sampled design refused
+//! at fmi2ExitInitializationMode with every parameter named, the instance left in
+//! initialization mode so the values can be corrected.
+
+use fmi2_conformance::{in_process_functions, Fmu, Functions, ERROR, OK};
+use servo_motor::description::{vr, GUID};
+use servo_motor::fmu::ServoFmu;
+use servo_motor::*;
+
+/// This FMU's exported functions, for the shared in-process master.
+static FUNCTIONS: Functions = in_process_functions!();
+
+/// An instance named after `name` (made unique), logging off.
+fn new_instance(name: &str) -> Fmu {
+    Fmu::instantiate(&FUNCTIONS, GUID, name)
+}
+
+#[test]
+fn the_field_table_serves_the_description() {
+    fmi2_export::table_check::<ServoFmu>().unwrap();
+}
+
+#[test]
+fn a_real_outside_its_declared_range_is_refused_when_set() {
+    let fmu = new_instance("range");
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
+    }
+    assert_eq!(fmu.set_real(vr::INERTIA, -1.0), ERROR);
+    let log = fmu.log();
+    assert!(
+        log.contains("inertia (vr 6) = -1 is outside its declared range [0, inf]"),
+        "{log}"
+    );
+    assert_eq!(fmu.get_real(vr::INERTIA), 1.0605e-3, "unchanged");
+}
+
+/// Fixing the values named in the refusal lets initialisation end and the servo run.
+fn refused_then_fixed(name: &str, bad: &[(u32, f64)], names: &[&str], fix: &[(u32, f64)]) {
+    let fmu = new_instance(name);
+    assert_eq!(fmu.initialise(bad), ERROR);
+    let log = fmu.log();
+    for n in names {
+        assert!(log.contains(n), "{n} not in {log}");
+    }
+    for &(r, x) in fix {
+        assert_eq!(fmu.set_real(r, x), OK);
+    }
+    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
+    assert_eq!(fmu.step(0.0, 1e-3), OK);
+}
+
+#[test]
+fn zero_parameters_are_refused_by_name_and_can_be_corrected() {
+    for (r, name, fix) in [
+        (vr::INERTIA, "inertia = 0", 1e-3),
+        (vr::BANDWIDTH, "bandwidth = 0", 2.0),
+        (vr::DAMPING_RATIO, "damping_ratio = 0", 0.7),
+        (vr::TORQUE_LIMIT, "torque_limit = 0", 0.5),
+        (vr::SAMPLE_PERIOD, "sample_period = 0", 1e-3),
+    ] {
+        refused_then_fixed(
+            name,
+            &[(r, 0.0)],
+            &[name, "must be finite and > 0"],
+            &[(r, fix)],
+        );
+    }
+}
+
+#[test]
+fn an_unstable_sampled_design_is_refused_naming_bandwidth_damping_and_period() {
+    // ωb·T = 2π·100·0.004 = 2.51 > 1/0.7 = 1.43.
+    refused_then_fixed(
+        "unstable",
+        &[(vr::BANDWIDTH, 100.0), (vr::SAMPLE_PERIOD, 4e-3)],
+        &[
+            "bandwidth = 100 Hz",
+            "damping_ratio = 0.7",
+            "sample_period = 0.004 s",
+            "unstable",
+        ],
+        &[(vr::SAMPLE_PERIOD, 1e-3), (vr::BANDWIDTH, 10.0)],
+    );
+}
