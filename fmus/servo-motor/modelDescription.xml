@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ServoMotor"
-  guid="{29e2527f-c82a-6c92-ab64-4a2b85ee06e8}"
+  guid="{fbdba009-4a00-8208-778f-43c0c73ca4e4}"
   description="Rigid-body position servo of the motor: motor_torque = J reference_acceleration + Kp (reference_angle - motor_angle) + Kd (reference_speed - motor_speed), clamped to [-torque_limit, torque_limit], with Kp = J wb^2 and Kd = 2 zeta J wb (wb = 2 pi bandwidth), sampled every sample_period and held between samples. A communication step must be a whole multiple of sample_period (it runs that many samples, the inputs held); any other step is refused with fmi2Error."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -99,7 +99,7 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="6" dependencies="1 2 3 4 5" dependenciesKind="dependent"/>
+      <Unknown index="6" dependencies="1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6" dependencies="1 2 3 4 5 7 8 9 10"/>
