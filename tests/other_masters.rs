@@ -4,7 +4,7 @@
 //! — from the published `FlexibleLinkPiezo_in.csv`.
 //!
 //! The reference is `FlexibleLinkPiezo_ref.csv`, which `cargo fmu build` computed when it packed
-//! the FMU, through its own importer module (`fmu/src/importer.rs`, over the same crate but a
+//! the FMU, through the workspace's importer (`crates/fmi2-importer`, over the same crate but a
 //! different driving loop); fmpy and fmi-sim (tests/python) compare with the same file. Every output
 //! must agree within the cross-check tolerance, `RelTol` of `_ref.opt` (1e-6) times the output's
 //! peak. Why that tolerance: both masters run the same binary on the same input samples; the one

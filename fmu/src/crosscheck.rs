@@ -19,8 +19,8 @@
 //! smooth voltage pulse on the actuator. Both inputs are continuous (no jump on a communication
 //! point), so importers that resolve a jump differently (left or right value) still agree.
 
-use crate::importer::{Fmu, Instance};
 use fmi2_description::ModelDescription;
+use fmi2_importer::{Fmu, Instance};
 use motion_profile::{Profile, Shape};
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt::Write as _;

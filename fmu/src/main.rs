@@ -1,18 +1,17 @@
 //! `cargo fmu`: builds and packs the workspace's FMUs, writes the plant's cross-check files and
-//! runs the paper's studies through the packed plant.
+//! the SSP systems, and hands the packed FMUs to the studies.
 //!
 //! `cargo fmu` is an alias (`.cargo/config.toml`) for `cargo run --quiet --release -p fmu --`.
-//! This file is the command line only; [`build`] packs, [`crosscheck`] writes the reference run,
-//! [`demo`] runs the studies, both through the one importer, [`importer`].
+//! This file is the command line only; [`build`] packs, [`crosscheck`] writes the reference run
+//! through the one importer (`fmi2-importer`), [`ssp`] writes the systems. The packager knows no
+//! model: `demo` and `linearize` run the `flexible-link-studies` binary ([`studies`]).
 
 mod build;
 mod crosscheck;
-mod demo;
 mod docs;
-mod importer;
-mod linearize;
 mod pack;
 mod ssp;
+mod studies;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -48,16 +47,19 @@ enum Commands {
         #[arg(long, value_name = "PATH")]
         out: Option<PathBuf>,
     },
-    /// Build the FMU and run the paper's studies through it.
+    /// Build the FMUs and run the paper's studies through them.
     ///
-    /// Builds target/fmu/FlexibleLinkPiezo.fmu (as `cargo fmu build`), opens it as an FMI
-    /// master does and runs: 1 modes, 2 free vibration and FFT, 3 the 90° move, 4 P control,
-    /// 5 gain study, 6 Campbell diagram. Writes CSV files, PNG plots and report.md.
+    /// Builds target/fmu/*.fmu (as `cargo fmu build`), then runs the `flexible-link-studies`
+    /// binary on them, which opens them as an FMI master does and runs: 1 modes, 2 free
+    /// vibration and FFT, 3 the 90° move, 4 P control, 5 gain study, 6 Campbell diagram,
+    /// 7 controllers, 8 the paper's P-control cut. Writes CSV files, PNG plots, report.md and
+    /// results.json.
     ///
     /// The plots' font: DEMO_FONT names a TrueType file (default: Debian's fonts-dejavu-core
     /// DejaVuSans.ttf).
     Demo {
-        /// Use this .fmu instead of building one.
+        /// Use this plant .fmu instead of building one (the controller's and the motion FMU's
+        /// are looked for beside it).
         #[arg(long, value_name = "PATH")]
         fmu: Option<PathBuf>,
         /// Write the results to DIR instead of target/demo (its contents are replaced).
@@ -65,7 +67,8 @@ enum Commands {
         out: Option<PathBuf>,
     },
     /// Write the plant's exact linear model (A, B, C, D; discrete Phi, Gamma) as JSON and CSV
-    /// with a README.md into target/linear/ (`cargo fmu linearize --help` for its options).
+    /// with a README.md into target/linear/ (`cargo fmu linearize --help` for its options; the
+    /// `flexible-link-studies` binary runs it).
     #[command(disable_help_flag = true)]
     Linearize {
         /// The options of `cargo fmu linearize` (see its --help).
@@ -116,37 +119,25 @@ fn variables_command(write_readme: bool) -> Result<(), String> {
     Ok(())
 }
 
-/// Parses the options of a subcommand that parses its own (`linearize`) as clap parses
-/// the others: `--help` (and `-h`) prints the help on stdout and exits 0, a bad option prints
-/// clap's usage message on stderr and exits 2. The subcommand parses `args` again when run.
-fn parse_own_options(name: &str, command: clap::Command, args: &[String]) {
-    let command = command
-        .bin_name(format!("cargo fmu {name}"))
-        .no_binary_name(true);
-    if let Err(e) = command.try_get_matches_from(args) {
-        e.exit();
-    }
-}
-
 fn main() -> ExitCode {
-    let command = Cli::parse().command;
-    if let Commands::Linearize { args } = &command {
-        parse_own_options("linearize", linearize::command(), args);
-    }
-    let result = match command {
-        Commands::Build { no_cargo, out } => build_command(&build::Options { no_cargo, out }),
-        Commands::Demo { fmu, out } => demo::run(fmu, out),
-        Commands::Linearize { args } => {
-            linearize::run(&args, &build::target_dir(&build::workspace_root()))
+    let result = match Cli::parse().command {
+        Commands::Build { no_cargo, out } => {
+            build_command(&build::Options { no_cargo, out }).map(|()| ExitCode::SUCCESS)
         }
+        Commands::Demo { fmu, out } => studies::demo(fmu, out),
+        // The studies binary parses `linearize`'s options: its `--help` exits 0, a bad option
+        // exits 2 with clap's usage message, and this process exits as it did.
+        Commands::Linearize { args } => studies::linearize(&args),
         Commands::Ssp(args) => {
             let root = build::workspace_root();
-            ssp::run(&args, &root, &build::target_dir(&root))
+            ssp::run(&args, &root, &build::target_dir(&root)).map(|()| ExitCode::SUCCESS)
         }
-        Commands::Variables { write_readme } => variables_command(write_readme),
+        Commands::Variables { write_readme } => {
+            variables_command(write_readme).map(|()| ExitCode::SUCCESS)
+        }
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("cargo fmu: error: {e}");
             ExitCode::FAILURE

@@ -33,7 +33,7 @@ use fmi2_description::ModelDescription;
 use serde::Deserialize;
 
 use super::{fmu_description, Component, Connection, System, Value};
-use crate::importer;
+use fmi2_importer as importer;
 
 /// A system file as written.
 #[derive(Clone, Debug, Deserialize)]

@@ -3,11 +3,11 @@
 
 use super::control::{control_run, evaluate, record};
 use super::{paper, progress, us, Ctx, CONTROL_TIME, DRIVERS};
-use crate::demo::output::{fmt, Table};
-use crate::demo::plot::{Panel, Reference, Series, GREY, PALETTE};
-use crate::demo::results::GainResults;
-use crate::demo::sim::ParamSet;
-use crate::demo::system::System;
+use crate::output::{fmt, Table};
+use crate::plot::{Panel, Reference, Series, GREY, PALETTE};
+use crate::results::GainResults;
+use crate::sim::ParamSet;
+use crate::system::System;
 use plotters::prelude::SeriesLabelPosition;
 use std::fmt::Write as _;
 use std::time::Instant;

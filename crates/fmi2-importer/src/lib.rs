@@ -1,8 +1,9 @@
-//! The one FMI 2.0 Co-Simulation importer of `cargo fmu`, over the `fmi` crate: it unpacks the
-//! archive into a temporary directory of its own, reads the packed `modelDescription.xml`, builds
-//! the resource URI, loads `binaries/linux64/<modelIdentifier>.so` and hands the FMU the
-//! variadic logger of fmi-sys's C shim. The cross-check reference and the demo's studies both
-//! run the packed FMU through this module, as any master would.
+//! The one FMI 2.0 Co-Simulation importer of the workspace's tools, over the `fmi` crate: it
+//! unpacks the archive into a temporary directory of its own, reads the packed
+//! `modelDescription.xml`, builds the resource URI, loads `binaries/linux64/<modelIdentifier>.so`
+//! and hands the FMU the variadic logger of fmi-sys's C shim. `cargo fmu` (the cross-check
+//! reference, the SSP systems' checks) and the studies (`flexible-link-studies`) both run the
+//! packed FMUs through this crate, as any master would.
 //!
 //! The shim forwards each message to the `log` crate with the instance name as the record's
 //! target; [`Instance`] collects the lines of its own name, so an error can say what the FMU

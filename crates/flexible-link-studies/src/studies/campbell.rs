@@ -2,10 +2,10 @@
 //! speed, with and without geometric stiffening.
 
 use super::{paper, Ctx};
-use crate::demo::output::{fmt, Table};
-use crate::demo::plot::{Panel, Reference, Series, GREY, PALETTE};
-use crate::demo::sim::{self, ParamSet};
-use crate::importer::Value;
+use crate::output::{fmt, Table};
+use crate::plot::{Panel, Reference, Series, GREY, PALETTE};
+use crate::sim::{self, ParamSet};
+use fmi2_importer::Value;
 use plotters::prelude::SeriesLabelPosition;
 use std::f64::consts::PI;
 use std::fmt::Write as _;

@@ -9,8 +9,8 @@
 //! then each FMU steps from t_k to t_k + H. This is the loop with no sample of delay.
 
 use super::sim::{ParamSet, H};
-use crate::importer::{Fmu, Instance, Value};
 use flexible_link_piezo::model::linear::Controller as LinearController;
+use fmi2_importer::{Fmu, Instance, Value};
 use nalgebra::DMatrix;
 
 /// The three packed FMUs of the loop.
@@ -323,16 +323,14 @@ impl<'a> System<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::build;
     use flexible_link_piezo::model::linear::LinearModel;
     use flexible_link_piezo::model::Parameters;
     use nalgebra::DVector;
 
-    /// The FMUs `cargo fmu build` packed.
+    /// The workspace's FMUs, packed once per test process.
     fn packed() -> (Fmu, std::path::PathBuf) {
-        let dir = build::target_dir(&build::workspace_root()).join("fmu");
-        let plant = Fmu::open(&dir.join("FlexibleLinkPiezo.fmu"))
-            .unwrap_or_else(|e| panic!("{e}: run `cargo fmu build` first"));
+        let dir = fmi2_conformance::packed::archive_dir().to_path_buf();
+        let plant = Fmu::open(&dir.join("FlexibleLinkPiezo.fmu")).unwrap_or_else(|e| panic!("{e}"));
         (plant, dir)
     }
 

@@ -2,11 +2,11 @@
 //! loop's eigenvalues from the plant's exact discrete model (`model::linear`) with the
 //! controller FMU's identified filter.
 
-use crate::demo::sim::{ParamSet, H};
-use crate::demo::system::System;
-use crate::importer::Value;
+use crate::sim::{ParamSet, H};
+use crate::system::System;
 use flexible_link_piezo::model::linear::{closed_loop_modes, Controller, LinearModel};
 use flexible_link_piezo::model::Parameters;
+use fmi2_importer::Value;
 use std::f64::consts::PI;
 
 /// PPF filter damping ζf (the tuning rule: see [`TUNING_RULE`]).

@@ -2,12 +2,12 @@
 //! duration is found through the FMU so that Model II's peak strain is the measured one.
 
 use super::{paper, us, xy, Ctx, CALIBRATED, TABLE1};
-use crate::demo::output::{fmt, Table};
-use crate::demo::plot::{Panel, Reference, Series, GREY, PALETTE};
-use crate::demo::results::{MoveRow, MovesResults, ProfileSamples, RunFigures, RunInput};
-use crate::demo::sim::{self, ParamSet, Trace, H};
-use crate::demo::system::Move;
-use crate::importer::Fmu;
+use crate::output::{fmt, Table};
+use crate::plot::{Panel, Reference, Series, GREY, PALETTE};
+use crate::results::{MoveRow, MovesResults, ProfileSamples, RunFigures, RunInput};
+use crate::sim::{self, ParamSet, Trace, H};
+use crate::system::Move;
+use fmi2_importer::Fmu;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 

@@ -23,7 +23,7 @@ use super::output::{transpose, write_csv, Table};
 use super::plot::{self, Panel};
 use super::results::Results;
 use super::system::System;
-use crate::importer::Fmu;
+use fmi2_importer::Fmu;
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;

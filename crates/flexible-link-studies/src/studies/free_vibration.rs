@@ -2,10 +2,10 @@
 //! the spectrum's peaks beside the eigenfrequencies.
 
 use super::{paper, xy, Ctx, CALIBRATED, TABLE1};
-use crate::demo::output::{fmt, Table};
-use crate::demo::plot::{Panel, Reference, Series, PALETTE};
-use crate::demo::signal;
-use crate::demo::sim::{self, ParamSet, H};
+use crate::output::{fmt, Table};
+use crate::plot::{Panel, Reference, Series, PALETTE};
+use crate::signal;
+use crate::sim::{self, ParamSet, H};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 

@@ -2,9 +2,9 @@
 //! of the link's area moment to the paper's f₁, and the mode shapes (from the library).
 
 use super::{paper, Ctx};
-use crate::demo::output::{fmt, Table};
-use crate::demo::plot::{Panel, Reference, Series, GREY, PALETTE};
-use crate::demo::sim::{self, ParamSet};
+use crate::output::{fmt, Table};
+use crate::plot::{Panel, Reference, Series, GREY, PALETTE};
+use crate::sim::{self, ParamSet};
 use flexible_link_piezo::model::sensor::deflection_row;
 use flexible_link_piezo::model::{Beam, Mesh, Modes, Parameters};
 use plotters::prelude::SeriesLabelPosition;

@@ -7,11 +7,11 @@ use super::moves::cycloidal;
 use super::{
     paper, progress, us, xy, Ctx, Driver, CALIBRATED, CONTROL_TIME, DRIVERS, TABLE1, V_MAX,
 };
-use crate::demo::output::{fmt, fmt_opt, Table};
-use crate::demo::plot::{Panel, Reference, Series, GREY, PALETTE};
-use crate::demo::results::{ControlResults, ControlRow, RunFigures, RunInput};
-use crate::demo::sim::{ParamSet, H};
-use crate::demo::system::{Case, LoopTrace, System};
+use crate::output::{fmt, fmt_opt, Table};
+use crate::plot::{Panel, Reference, Series, GREY, PALETTE};
+use crate::results::{ControlResults, ControlRow, RunFigures, RunInput};
+use crate::sim::{ParamSet, H};
+use crate::system::{Case, LoopTrace, System};
 use flexible_link_piezo::model::Parameters;
 use run_metrics::signed_peak;
 use std::fmt::Write as _;

@@ -2,7 +2,7 @@
 //! paper's cases, what the readings show, and what remains unexplained.
 
 use super::{closest, us, Ctx, PaperCase, Reading, Row, FAST_STEP};
-use crate::demo::studies::paper;
+use crate::studies::paper;
 use std::fmt::Write as _;
 
 /// The verdict, from the measured rows: the closest stable match to each paper case, and what

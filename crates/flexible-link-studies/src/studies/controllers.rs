@@ -5,11 +5,11 @@
 
 use super::laws::{self, Law, LoopModes};
 use super::{paper, us, xy, Ctx, V_MAX};
-use crate::demo::output::{fmt, fmt_opt, Table};
-use crate::demo::plot::{Panel, Series, GREY, PALETTE};
-use crate::demo::results::{AuthorityRow, ControllerResults, ControllerRow, RunFigures, RunInput};
-use crate::demo::sim::ParamSet;
-use crate::demo::system::{Case, LoopTrace, Move, System};
+use crate::output::{fmt, fmt_opt, Table};
+use crate::plot::{Panel, Series, GREY, PALETTE};
+use crate::results::{AuthorityRow, ControllerResults, ControllerRow, RunFigures, RunInput};
+use crate::sim::ParamSet;
+use crate::system::{Case, LoopTrace, Move, System};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 use std::time::Instant;

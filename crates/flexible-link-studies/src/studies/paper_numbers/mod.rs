@@ -19,13 +19,13 @@
 use super::controllers::D1;
 use super::laws;
 use super::{paper, us, xy, Ctx, CALIBRATED, V_MAX};
-use crate::demo::output::{fmt, Table};
-use crate::demo::plot::{Panel, Series, GREY, PALETTE};
-use crate::demo::sim::{ParamSet, H};
-use crate::demo::system::{Case, LoopTrace, Move, System};
-use crate::importer::Value;
+use crate::output::{fmt, Table};
+use crate::plot::{Panel, Series, GREY, PALETTE};
+use crate::sim::{ParamSet, H};
+use crate::system::{Case, LoopTrace, Move, System};
 use flexible_link_piezo::model::params::PRESET_GAUGE_POSITION;
 use flexible_link_piezo::model::{GaugeElement, Parameters};
+use fmi2_importer::Value;
 use std::fmt::Write as _;
 
 mod verdict;

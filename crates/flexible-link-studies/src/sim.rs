@@ -1,7 +1,7 @@
 //! Open-loop runs of the packed plant FMU for the studies: a parameter set, a model preset and a
 //! motor motion, stepped at 1 kHz through the FMI functions.
 
-use crate::importer::{Fmu, Instance, Value};
+use fmi2_importer::{Fmu, Instance, Value};
 
 /// The communication step: the paper's 1 kHz sampling.
 pub const H: f64 = 1e-3;
