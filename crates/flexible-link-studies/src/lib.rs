@@ -10,6 +10,7 @@
 pub mod linearize;
 mod output;
 mod plot;
+mod report;
 mod results;
 mod signal;
 mod sim;

@@ -7,6 +7,10 @@
 //! `_rad_s2` rad/s²; a strain is dimensionless (1, not µε). A figure that does not exist (a run
 //! that ends unsettled, a residual window the run does not reach) is `null`.
 
+pub use crate::studies::campbell::CampbellResults;
+pub use crate::studies::free_vibration::FreeVibrationResults;
+pub use crate::studies::modes::ModesResults;
+pub use crate::studies::paper_numbers::PaperNumbersResults;
 use serde::Serialize;
 use std::path::Path;
 
@@ -19,14 +23,22 @@ pub struct Results {
     pub units: Vec<(&'static str, &'static str)>,
     /// Samples of the motion crate's profiles, for the Python mirror's test.
     pub profiles: Vec<ProfileSamples>,
+    /// Study 1, the natural frequencies, the calibration and the mode shapes.
+    pub study1: Option<ModesResults>,
+    /// Study 2, the free vibration and its spectrum.
+    pub study2: Option<FreeVibrationResults>,
     /// Study 3, the 90° move.
     pub study3: Option<MovesResults>,
     /// Study 4, P control.
     pub study4: Option<ControlResults>,
     /// Study 5, the gain study.
     pub study5: Option<GainResults>,
+    /// Study 6, the Campbell diagram.
+    pub study6: Option<CampbellResults>,
     /// Study 7, the controllers through the three FMUs.
     pub study7: Option<ControllerResults>,
+    /// Study 8, the paper's P-control cut under four readings.
+    pub study8: Option<PaperNumbersResults>,
 }
 
 impl Results {

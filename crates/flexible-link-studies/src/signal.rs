@@ -32,9 +32,12 @@ pub fn spectrum(x: &[f64], dt: f64, pad_to: usize) -> Vec<(f64, f64)> {
 /// A spectral peak: the frequency from a parabola through the log amplitudes of the peak bin
 /// and its two neighbours (exact for a Gaussian-shaped peak, within a small fraction of a bin
 /// for the others), and the amplitude of the peak bin.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Peak {
+    /// The refined frequency [Hz].
+    #[serde(rename = "frequency_hz")]
     pub frequency: f64,
+    /// The peak bin's FFT magnitude of the windowed strain (relative use only).
     pub amplitude: f64,
 }
 

@@ -7,12 +7,14 @@ use fmi2_importer::{Fmu, Instance, Value};
 pub const H: f64 = 1e-3;
 
 /// A named parameter set: everything as in Table I but the link's area moment.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct ParamSet {
     /// Short key for file names: "table1" or "calibrated".
     pub key: &'static str,
+    /// The name the tables show.
     pub name: &'static str,
     /// link_area_moment [m⁴].
+    #[serde(rename = "link_area_moment_m4")]
     pub link_area_moment: f64,
 }
 

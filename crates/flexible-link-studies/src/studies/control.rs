@@ -306,7 +306,7 @@ pub(super) fn study(
                         PALETTE[0],
                     ));
                     p2.y_range = Some((-165.0, 165.0));
-                    cx.plot(&format!("{name}.png"), &[p1, p2], 1100, 850)?;
+                    cx.plot(&format!("{name}.png"), vec![p1, p2], 1100, 850)?;
                     primary.push((r.reduction, r.settling, r.peak_request));
                     overview.push((format!("Kp = {kp} N·m"), d, kp, r.trace));
                 }
@@ -370,7 +370,7 @@ pub(super) fn study(
         }
         panels.push(p);
     }
-    cx.plot("control_overview.png", &panels, 1100, 900)?;
+    cx.plot("control_overview.png", panels, 1100, 900)?;
     let _ = write!(
         cx.report,
         "![control overview](control_overview.png)\n\n\

@@ -249,7 +249,7 @@ pub(super) fn study(
         super::progress(&format!("  controllers: {} set done", set.name), started);
     }
     cx.table("7. Controllers through the three FMUs", &t);
-    cx.plot("controllers.png", &panels, 1100, 900)?;
+    cx.plot("controllers.png", panels, 1100, 900)?;
     let _ = write!(
         cx.report,
         "![controllers](controllers.png)\n\nCSV: `controllers_<set>_<law>.csv` (bang-bang move, \
@@ -512,7 +512,7 @@ fn authority(
         super::progress(&format!("  authority: {} set done", set.name), started);
     }
     cx.table("7b. Authority sweep (PPF, bang-bang move)", &t);
-    cx.plot("controllers_authority.png", &[curves], 1000, 600)?;
+    cx.plot("controllers_authority.png", vec![curves], 1000, 600)?;
     let _ = write!(
         cx.report,
         "![authority](controllers_authority.png)\n\n**Authority needed.** {}. So the \

@@ -125,7 +125,7 @@ pub(super) fn study(
     }
     panels[0].legend = SeriesLabelPosition::UpperRight;
     panels[1].y_range = Some((0.0, CONTROL_TIME));
-    cx.plot("gain_study.png", &panels, 1100, 900)?;
+    cx.plot("gain_study.png", panels, 1100, 900)?;
     cx.results.study5 = Some(results);
     let refs: Vec<&[f64]> = cols.iter().map(|c| c.as_slice()).collect();
     cx.csv(

@@ -8,19 +8,20 @@
 //! model's parameters or the FMU; the paper's figures appear only where labelled "paper"
 //! (module [`paper`]).
 
-mod campbell;
+pub(crate) mod campbell;
 mod control;
 mod controllers;
-mod free_vibration;
+pub(crate) mod free_vibration;
 mod gains;
 mod laws;
-mod modes;
+pub(crate) mod modes;
 mod moves;
 pub mod paper;
-mod paper_numbers;
+pub(crate) mod paper_numbers;
 
-use super::output::{transpose, write_csv, Table};
-use super::plot::{self, Panel};
+use super::output::Table;
+use super::plot::Panel;
+use super::report::Report;
 use super::results::Results;
 use super::system::System;
 use fmi2_importer::Fmu;
@@ -66,31 +67,30 @@ const DRIVERS: [Driver; 2] = [
     },
 ];
 
-/// What the studies write into: the FMU they run, the output directory, the report and the
-/// terminal summary.
+/// What the studies run on and write into: the FMU they run, the output directory (for the
+/// traces `results.json` points to), the report and what `results.json` gets.
 struct Ctx<'a> {
     fmu: &'a Fmu,
     out: &'a Path,
-    report: String,
-    summary: String,
+    report: Report,
     /// What `results.json` gets.
     results: Results,
 }
 
 impl Ctx<'_> {
-    fn csv(&self, name: &str, header: &[&str], columns: &[&[f64]]) -> Result<(), String> {
-        write_csv(&self.out.join(name), header, &transpose(columns))
+    fn csv(&mut self, name: &str, header: &[&str], columns: &[&[f64]]) -> Result<(), String> {
+        self.report.csv(name, header, columns);
+        Ok(())
     }
 
-    fn plot(&self, name: &str, panels: &[Panel], w: u32, h: u32) -> Result<(), String> {
-        plot::draw(&self.out.join(name), panels, w, h)
+    fn plot(&mut self, name: &str, panels: Vec<Panel>, w: u32, h: u32) -> Result<(), String> {
+        self.report.plot(name, panels, w, h);
+        Ok(())
     }
 
     /// A table into both the report and the terminal summary.
     fn table(&mut self, title: &str, t: &Table) {
-        let md = t.markdown();
-        let _ = writeln!(self.report, "{md}");
-        let _ = write!(self.summary, "\n{title}\n{md}");
+        self.report.table(title, t);
     }
 }
 
@@ -118,8 +118,7 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
     let mut cx = Ctx {
         fmu,
         out,
-        report: String::new(),
-        summary: String::new(),
+        report: Report::new(),
         results: Results::new(),
     };
     cx.results.profiles = moves::profile_samples()?;
@@ -141,10 +140,15 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
     );
 
     progress("study 1: natural frequencies and calibration", started);
-    let sets = modes::study(&mut cx)?;
+    let study1 = modes::run(fmu)?;
+    modes::write(&study1, &mut cx.report);
+    let sets = study1.sets.clone();
+    cx.results.study1 = Some(study1);
     let primary = &sets[CALIBRATED];
     progress("study 2: free vibration and FFT", started);
-    free_vibration::study(&mut cx, &sets)?;
+    let study2 = free_vibration::run(fmu, &sets)?;
+    free_vibration::write(&study2, &mut cx.report);
+    cx.results.study2 = Some(study2);
     progress("study 3: the 90° move (profile B by bisection)", started);
     let fast = moves::study(&mut cx, &sets)?;
     // Studies 4, 5, 7 and 8 close their loops through the controller and motion FMUs.
@@ -157,13 +161,17 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
         gains::study(&mut cx, system, primary, fast[CALIBRATED], started)?;
     }
     progress("study 6: Campbell diagram", started);
-    campbell::study(&mut cx, primary, fast[CALIBRATED])?;
+    let study6 = campbell::run(fmu, primary, fast[CALIBRATED])?;
+    campbell::write(&study6, &mut cx.report);
+    cx.results.study6 = Some(study6);
     match &system {
         Ok(system) => {
             progress("study 7: controllers through the three FMUs", started);
             controllers::study(&mut cx, system, &sets, started)?;
             progress("study 8: the paper's P-control cut", started);
-            paper_numbers::study(&mut cx, system, &sets, &fast)?;
+            let study8 = paper_numbers::run(system, &sets, &fast)?;
+            paper_numbers::write(&study8, &mut cx.report);
+            cx.results.study8 = Some(study8);
         }
         Err(e) => {
             let _ = write!(
@@ -180,8 +188,6 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
         started.elapsed().as_secs_f64()
     );
     cx.results.write(out)?;
-    let path = out.join("report.md");
-    std::fs::write(&path, &cx.report)
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    Ok(cx.summary)
+    cx.report.save(out)?;
+    Ok(cx.report.summary().to_string())
 }

@@ -1,13 +1,16 @@
 //! Study 1: the FMU's natural frequencies for both parameter sets and models, the calibration
 //! of the link's area moment to the paper's f₁, and the mode shapes (from the library).
 
-use super::{paper, Ctx};
+use super::paper;
 use crate::output::{fmt, Table};
 use crate::plot::{Panel, Reference, Series, GREY, PALETTE};
+use crate::report::Report;
 use crate::sim::{self, ParamSet};
 use flexible_link_piezo::model::sensor::deflection_row;
 use flexible_link_piezo::model::{Beam, Mesh, Modes, Parameters};
+use fmi2_importer::Fmu;
 use plotters::prelude::SeriesLabelPosition;
+use serde::Serialize;
 use std::fmt::Write as _;
 
 /// How close to the paper's f₁ the calibration brings Model I's f1 (relative): see
@@ -42,12 +45,73 @@ fn mode_shapes(model: i32, iz: f64, modes: usize) -> Result<(Vec<f64>, Vec<Vec<f
     Ok((xs, shapes))
 }
 
-// The tables index several per-set arrays by mode number.
+/// Study 1's figures.
+#[derive(Serialize, Clone, Debug)]
+pub struct ModesResults {
+    /// [Table I, calibrated]: the parameter sets every later study runs.
+    pub sets: Vec<ParamSet>,
+    /// The calibration's target, the paper's Model I f₁ [Hz].
+    pub calibration_target_hz: f64,
+    /// The calibration's relative tolerance on f₁.
+    pub calibration_tolerance: f64,
+    /// How many Iz updates the calibration took.
+    pub calibration_updates: usize,
+    /// Model I's f₁ with the calibrated Iz [Hz].
+    pub calibrated_f1_hz: f64,
+    /// The link thickness h (the gauge's lever) [m].
+    pub link_thickness_m: f64,
+    /// `natural_frequency[1..5]` per (set, model) [Hz].
+    pub frequencies: Vec<SetFrequencies>,
+    /// The calibrated set's mode shapes, Model I then Model II.
+    pub shapes: Vec<ModeShapes>,
+    /// The largest relative difference of the library's f₁…f₃ from the FMU's (0: exact).
+    pub library_frequency_difference: f64,
+}
+
+/// The natural frequencies of one (set, model).
+#[derive(Serialize, Clone, Debug)]
+pub struct SetFrequencies {
+    /// The set's name.
+    pub set: String,
+    /// The model preset (1 or 2).
+    pub model: i32,
+    /// f₁…f₅ [Hz].
+    pub frequency_hz: Vec<f64>,
+}
+
+/// Mode shapes 1–3 of one model (calibrated set), from the library.
+#[derive(Serialize, Clone, Debug)]
+pub struct ModeShapes {
+    /// The model preset (1 or 2).
+    pub model: i32,
+    /// Where the clamp part ends [m].
+    pub clamp_end_m: f64,
+    /// The strain gauge's position [m].
+    pub gauge_position_m: f64,
+    /// Positions from the motor axis [m] (the CSV's; not in results.json).
+    #[serde(skip)]
+    pub x_m: Vec<f64>,
+    /// Per mode, v(x)/max|v| with a positive tip (the CSV's; not in results.json).
+    #[serde(skip)]
+    pub shapes: Vec<Vec<f64>>,
+}
+
+impl ModesResults {
+    /// The frequencies of `set` (index into [`ModesResults::sets`]) and `model`.
+    fn hz(&self, set: usize, model: i32) -> &[f64] {
+        self.frequencies
+            .iter()
+            .find(|f| f.set == self.sets[set].name && f.model == model)
+            .map_or(&[], |f| f.frequency_hz.as_slice())
+    }
+}
+
+/// Runs study 1: the sets' frequencies, the calibration and the mode shapes.
+// The library's and the FMU's frequencies are compared by mode number.
 #[allow(clippy::needless_range_loop)]
-pub(super) fn study(cx: &mut Ctx) -> Result<Vec<ParamSet>, String> {
+pub(super) fn run(fmu: &Fmu) -> Result<ModesResults, String> {
     // Table I's Iz is the FMU's own default (start value).
-    let iz_table1 = cx
-        .fmu
+    let iz_table1 = fmu
         .start("demo_probe", &[], 1.0)?
         .real("link_area_moment")?;
     let table1 = ParamSet {
@@ -56,21 +120,74 @@ pub(super) fn study(cx: &mut Ctx) -> Result<Vec<ParamSet>, String> {
         link_area_moment: iz_table1,
     };
     let target = paper::EIGEN_HZ[0];
-    let (iz_cal, f1_cal, iterations) = sim::calibrate(cx.fmu, &table1, target, CALIBRATION_TOL)?;
+    let (iz_cal, f1_cal, iterations) = sim::calibrate(fmu, &table1, target, CALIBRATION_TOL)?;
     let calibrated = ParamSet {
         key: "calibrated",
         name: "calibrated",
         link_area_moment: iz_cal,
     };
     let sets = vec![table1, calibrated];
-    let mut freqs = Vec::new();
+    let mut frequencies = Vec::new();
     for set in &sets {
         for model in [1, 2] {
-            freqs.push(sim::frequencies(cx.fmu, set, model, &[], 5)?);
+            frequencies.push(SetFrequencies {
+                set: set.name.to_string(),
+                model,
+                frequency_hz: sim::frequencies(fmu, set, model, &[], 5)?,
+            });
         }
     }
+    let mut shapes = Vec::new();
+    let mut check = 0.0f64;
+    for model in [1, 2] {
+        let fmu_freqs = &frequencies[if model == 1 { 2 } else { 3 }].frequency_hz;
+        let (xs, modes) = mode_shapes(model, iz_cal, 3)?;
+        let mut params = if model == 1 {
+            Parameters::model_i()
+        } else {
+            Parameters::model_ii()
+        };
+        params.link.area_moment = iz_cal;
+        let lib = flexible_link_piezo::model::FlexibleLink::new(&params)
+            .map_err(|e| e.to_string())?
+            .initial_natural_frequencies();
+        for i in 0..3 {
+            check = check.max((lib[i] / fmu_freqs[i] - 1.0).abs());
+        }
+        shapes.push(ModeShapes {
+            model,
+            clamp_end_m: params.clamp.length,
+            gauge_position_m: params.gauge_position,
+            x_m: xs,
+            shapes: modes,
+        });
+    }
+    Ok(ModesResults {
+        sets,
+        calibration_target_hz: target,
+        calibration_tolerance: CALIBRATION_TOL,
+        calibration_updates: iterations,
+        calibrated_f1_hz: f1_cal,
+        link_thickness_m: fmu.start("demo_probe", &[], 1.0)?.real("link_thickness")?,
+        frequencies,
+        shapes,
+        library_frequency_difference: check,
+    })
+}
+
+/// Writes the parameter sets' section and study 1's.
+// The table indexes several per-set arrays by mode number.
+#[allow(clippy::needless_range_loop)]
+pub(super) fn write(r: &ModesResults, report: &mut Report) {
+    let (iz_table1, iz_cal) = (r.sets[0].link_area_moment, r.sets[1].link_area_moment);
+    let (target, f1_cal, iterations) = (
+        r.calibration_target_hz,
+        r.calibrated_f1_hz,
+        r.calibration_updates,
+    );
+    let freqs = [r.hz(0, 1), r.hz(0, 2), r.hz(1, 1), r.hz(1, 2)];
     let _ = write!(
-        cx.report,
+        report,
         "## Parameter sets\n\n\
          * **Table I**: the paper's Table I as published (the FMU's defaults), link \
          Iz = {:.4e} m⁴.\n\
@@ -90,10 +207,7 @@ pub(super) fn study(cx: &mut Ctx) -> Result<Vec<ParamSet>, String> {
         iz_table1,
         iz_cal,
         iz_cal / iz_table1,
-        cx.fmu
-            .start("demo_probe", &[], 1.0)?
-            .real("link_thickness")?
-            * 1e3,
+        r.link_thickness_m * 1e3,
         paper::FFT_HZ[0],
         (f1_cal / paper::FFT_HZ[0] - 1.0).abs() * 100.0,
     );
@@ -118,7 +232,7 @@ pub(super) fn study(cx: &mut Ctx) -> Result<Vec<ParamSet>, String> {
                 .unwrap_or_default(),
         ]);
     }
-    cx.table(
+    report.table(
         &format!(
             "1. Natural frequencies [Hz] (calibrated link Iz = {:.4e} m⁴ = {:.3} × Table I)",
             iz_cal,
@@ -127,10 +241,10 @@ pub(super) fn study(cx: &mut Ctx) -> Result<Vec<ParamSet>, String> {
         &t,
     );
     let ratio = |f: &[f64]| (f[1] / f[0], f[2] / f[0]);
-    let (r2, r3) = ratio(&freqs[2]);
+    let (r2, r3) = ratio(freqs[2]);
     let (p2, p3) = ratio(&paper::EIGEN_HZ);
     let _ = write!(
-        cx.report,
+        report,
         "Table I's values give f₁ = {:.2} Hz, {:.0}% above the paper's {:.2} Hz; the paper's \
          frequencies have a uniform cantilever's ratios, f₂/f₁ = {p2:.2} and f₃/f₁ = {p3:.2} \
          (Model I calibrated here: {r2:.2}, {r3:.2}), so its calculation used a softer link than \
@@ -147,29 +261,16 @@ pub(super) fn study(cx: &mut Ctx) -> Result<Vec<ParamSet>, String> {
 
     // Mode shapes (library).
     let mut panels = Vec::new();
-    let mut check = 0.0f64;
-    for (model, fmu_freqs) in [(1, &freqs[2]), (2, &freqs[3])] {
-        let (xs, shapes) = mode_shapes(model, iz_cal, 3)?;
-        let mut params = if model == 1 {
-            Parameters::model_i()
-        } else {
-            Parameters::model_ii()
-        };
-        params.link.area_moment = iz_cal;
-        let lib = flexible_link_piezo::model::FlexibleLink::new(&params)
-            .map_err(|e| e.to_string())?
-            .initial_natural_frequencies();
-        for i in 0..3 {
-            check = check.max((lib[i] / fmu_freqs[i] - 1.0).abs());
-        }
+    for (m, fmu_freqs) in r.shapes.iter().zip([freqs[2], freqs[3]]) {
+        let (model, xs, shapes) = (m.model, &m.x_m, &m.shapes);
         let cols: Vec<&[f64]> = std::iter::once(xs.as_slice())
             .chain(shapes.iter().map(|s| s.as_slice()))
             .collect();
-        cx.csv(
+        report.csv(
             &format!("modes_model{model}.csv"),
             &["x_m", "mode1", "mode2", "mode3"],
             &cols,
-        )?;
+        );
         let mut panel = Panel::new(
             format!(
                 "Model {} mode shapes (calibrated): {:.2}, {:.2}, {:.2} Hz",
@@ -188,7 +289,7 @@ pub(super) fn study(cx: &mut Ctx) -> Result<Vec<ParamSet>, String> {
                 PALETTE[j],
             ));
         }
-        let (clamp_end, gauge) = (params.clamp.length, params.gauge_position);
+        let (clamp_end, gauge) = (m.clamp_end_m, m.gauge_position_m);
         panel.v_refs.push(Reference {
             label: format!("clamp part ends ({clamp_end} m)"),
             value: clamp_end,
@@ -203,17 +304,16 @@ pub(super) fn study(cx: &mut Ctx) -> Result<Vec<ParamSet>, String> {
         panel.legend = SeriesLabelPosition::LowerLeft;
         panels.push(panel);
     }
-    cx.plot("modes.png", &panels, 1000, 900)?;
-    let check = if check == 0.0 {
+    report.plot("modes.png", panels, 1000, 900);
+    let check = if r.library_frequency_difference == 0.0 {
         "exactly".to_string()
     } else {
-        format!("to {check:.1e} relative")
+        format!("to {:.1e} relative", r.library_frequency_difference)
     };
     let _ = write!(
-        cx.report,
+        report,
         "![mode shapes](modes.png)\n\n\
          Mode shapes of the calibrated set (from the library; its frequencies agree with the \
          FMU's {check}). CSV: `modes_model1.csv`, `modes_model2.csv`.\n\n"
     );
-    Ok(sets)
 }

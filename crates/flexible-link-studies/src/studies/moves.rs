@@ -262,7 +262,7 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
             ),
             PALETTE[2],
         ));
-        cx.plot(&format!("move_{profile}.png"), &[p1, p2], 1100, 850)?;
+        cx.plot(&format!("move_{profile}.png"), vec![p1, p2], 1100, 850)?;
     }
     cx.table(
         "3. The 90° move, uncontrolled: signed peak gauge strain",

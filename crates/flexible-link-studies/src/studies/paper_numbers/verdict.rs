@@ -1,14 +1,15 @@
 //! Study 8's verdict, written from the measured rows: the closest stable match to each of the
 //! paper's cases, what the readings show, and what remains unexplained.
 
-use super::{closest, us, Ctx, PaperCase, Reading, Row, FAST_STEP};
+use super::{closest, us, PaperCase, Reading, Row, FAST_STEP};
+use crate::report::Report;
 use crate::studies::paper;
 use std::fmt::Write as _;
 
 /// The verdict, from the measured rows: the closest stable match to each paper case, and what
 /// remains.
 pub(super) fn write_verdict(
-    cx: &mut Ctx,
+    report: &mut Report,
     rows: &[Row],
     cases: &[PaperCase],
     ei_link: f64,
@@ -17,7 +18,7 @@ pub(super) fn write_verdict(
 ) {
     let kp = paper::SIM_CONTROLLED_KP;
     let _ = write!(
-        cx.report,
+        report,
         "\n**Closest match, measured.** For each of the paper's cases, the loop stable with no \
          delay (ρ < 1) whose controlled +ε peak is nearest the paper's controlled figure:\n\n"
     );
@@ -25,7 +26,7 @@ pub(super) fn write_verdict(
     for (i, case) in cases.iter().enumerate() {
         if let Some((r, e)) = closest(rows, i) {
             let _ = writeln!(
-                cx.report,
+                report,
                 "- {}: {} → {} µε ({:.1} %). Closest: **{}**, +ε {:.1} → {:.1} µε ({:.1} %; \
                  max |ε| {:.1} %), {:+.0} % off the paper's controlled figure; {} with one \
                  sample of delay.",
@@ -67,7 +68,7 @@ pub(super) fn write_verdict(
     let r_stiff = kp * h_half / ei_stiff_patch;
     let r_bare = kp * h_half / ei_link;
     let _ = write!(
-        cx.report,
+        report,
         "\n**What this shows.**\n\n\
          - Without (i), no stable loop cuts the +ε peak by more than {:.1} %. A gauge outboard \
            of the patch does not feel the moment pair statically, whatever the patch's \
@@ -109,7 +110,7 @@ pub(super) fn write_verdict(
     });
     let signs_differ = paper::TEXT_UNCONTROLLED.signum() != paper::TEXT_ONE_SIDED_600.signum();
     let _ = write!(
-        cx.report,
+        report,
         "**What remains unexplained.**\n\n\
          - The paper's two uncontrolled figures ({} and {} µε) differ {:.1}-fold, so they \
            cannot both be node 3's strain on one move; (iv) takes each in turn.\n\
