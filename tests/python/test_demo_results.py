@@ -1,6 +1,8 @@
 """Golden test: the figures `cargo fmu demo` writes to results.json, recomputed from the traces it
 writes beside them with `flexlink_piezo.metrics`, an implementation of docs/METRICS.md separate
-from the Rust crate `run-metrics` the demo uses; and the report's tables against results.json.
+from the Rust crate `run-metrics` the demo uses; and the figures of the studies without traces
+(1, 2, 6, 8) against what they must satisfy. Everything is read from results.json (the report
+is written from the same results, so nothing here parses report.md).
 
 Every run of studies 3, 4, 5 (every fifth gain) and 7 (the comparison and the authority sweep) is
 recomputed; each figure must agree to 1e-12 relative (the two sum the squares in the same order,
@@ -11,7 +13,6 @@ import json
 import importlib
 import math
 import os
-import re
 import subprocess
 from pathlib import Path
 
@@ -132,38 +133,89 @@ def test_study_figures_derived_from_the_runs_agree(demo):
             assert row["cut_percent"] == pytest.approx(cut, rel=REL, abs=1e-12)
 
 
-def _report_row(report: str, cells_re: str) -> list[str]:
-    found = re.search(r"^\|\s*" + cells_re + r".*$", report, re.M)
-    assert found, cells_re
-    return [c.strip() for c in found.group(0).strip("|").split("|")]
+def test_every_study_has_its_figures(demo):
+    _, results = demo
+    missing = [f"study{k}" for k in range(1, 9) if not results.get(f"study{k}")]
+    assert not missing, missing
 
 
-def test_the_reports_tables_print_the_results(demo):
-    """The parity of the report and results.json: the tables' cells are the figures, rounded."""
-    out, results = demo
-    report = (out / "report.md").read_text()
-    for row in results["study3"]["rows"]:
-        cells = _report_row(report, rf"{row['profile']}\s*\|\s*{re.escape(row['set'])}\s*\|")
-        assert cells[2] == f"{row['duration_s']:.4f}"
-        assert cells[4] == f"{row['model1']['signed_peak_strain'] * 1e6:.1f}"
-        assert cells[5] == f"{row['model2']['signed_peak_strain'] * 1e6:.1f}"
-    names = {"none": "none", "one_sided": "one-sided", "both_sides": "both sides"}
-    for row in results["study4"]["rows"]:
-        kp = "0" if row["driver"] == "none" else f"{row['kp_nm']:g}"
-        cells = _report_row(
-            report, rf"{re.escape(row['set'])}\s*\|\s*{names[row['driver']]}[^|]*\|\s*{kp}\s*\|")
-        run = row["run"]
-        assert cells[3] == f"{run['signed_peak_strain'] * 1e6:.1f}"
-        settle = run["settling_time_s"]
-        assert cells[5] == (f"{settle:.2f}" if settle is not None else "> 60")
-        assert cells[6] == f"{row['peak_request_v']:.0f}"
-    for row in results["study7"]["rows"]:
-        cells = _report_row(report, rf"{re.escape(row['set'])}\s*\|\s*{re.escape(row['motion'])}"
-                                    rf"\s*\|\s*{re.escape(row['law'])}\s*\|")
-        run = row["run"]
-        assert cells[4] == f"{run['peak_abs_strain'] * 1e6:.1f}"
-        settle = run["settling_time_s"]
-        assert cells[5] == (f"{settle:.2f}" if settle is not None else "> 30")
-        assert cells[6] == f"{run['residual_rms_strain'] * 1e6:.1f}"
-        assert cells[7] == f"{run['max_voltage_v']:.0f}"
-        assert cells[8] == f"{run['saturation_time_s']:.3f}"
+def test_study1_calibration_meets_its_target(demo):
+    _, results = demo
+    s1 = results["study1"]
+    table1, calibrated = s1["sets"]
+    hz = {(f["set"], f["model"]): f["frequency_hz"] for f in s1["frequencies"]}
+    target, tol = s1["calibration_target_hz"], s1["calibration_tolerance"]
+    assert abs(hz[(calibrated["name"], 1)][0] / target - 1) < tol
+    assert hz[(calibrated["name"], 1)][0] == s1["calibrated_f1_hz"]
+    if s1["calibration_updates"] == 1:
+        # One update Iz <- Iz·(target/f1)² from Table I's f1.
+        ratio = (target / hz[(table1["name"], 1)][0]) ** 2
+        assert calibrated["link_area_moment_m4"] == pytest.approx(
+            table1["link_area_moment_m4"] * ratio, rel=REL)
+    for (_, model), f in hz.items():
+        assert len(f) == 5 and all(a < b for a, b in zip(f, f[1:])), (model, f)
+    # A softer link lowers every frequency; the actuator's stiffness raises Model II's.
+    for model in (1, 2):
+        assert all(c < t for c, t in zip(hz[(calibrated["name"], model)],
+                                          hz[(table1["name"], model)]))
+    assert hz[(calibrated["name"], 2)][0] > hz[(calibrated["name"], 1)][0]
+
+
+def test_study2_spectral_peaks_sit_at_the_eigenfrequencies(demo):
+    _, results = demo
+    s2 = results["study2"]
+    alpha = s2["stiffness_damping_s"]
+    for entry in s2["sets"]:
+        eigen = entry["eigen_hz"]
+        # ζ = αωₙ/2 of stiffness-proportional damping.
+        for f, zeta in zip(eigen, entry["damping_ratio"]):
+            assert zeta == pytest.approx(alpha * 2 * math.pi * f / 2, rel=REL)
+        peaks = [p["frequency_hz"] for p in entry["peaks"]]
+        assert peaks == sorted(peaks)
+        # Mode 1 is lightly damped: its peak is on the eigenfrequency within a bin.
+        assert abs(peaks[0] - eigen[0]) < s2["bin_hz"], (entry["set"]["name"], peaks, eigen)
+        for f in peaks[1:]:
+            assert min(abs(f / e - 1) for e in eigen) < 0.05, (entry["set"]["name"], f, eigen)
+
+
+def test_study6_softening_crosses_zero_at_omega1(demo):
+    _, results = demo
+    s6 = results["study6"]
+    w1 = s6["omega1_rad_s"]
+    assert w1 == pytest.approx(2 * math.pi * s6["f1_at_rest_hz"], rel=REL)
+    # Without stiffening every eigenvalue drops by exactly θ̇²: f₁ = 0 at θ̇ = ω₁.
+    assert s6["softening_zero_speed_rad_s"] == pytest.approx(w1, rel=1e-3)
+    speeds = s6["hub_speed_rad_s"]
+    soft_f1 = s6["softening_hz"][0]
+    for w, f in zip(speeds, soft_f1):
+        if f > 0:
+            closed = math.sqrt(max(w1 * w1 - w * w, 0.0)) / (2 * math.pi)
+            assert f == pytest.approx(closed, rel=1e-3, abs=1e-3), (w, f, closed)
+    assert s6["stiffened_f1_top_hz"] > s6["f1_at_rest_hz"]
+    # The paper's fastest move stays where the softening is small: f₁ drops by under 3 %.
+    v = s6["profile_b_peak_speed_rad_s"] / w1
+    assert 1 - math.sqrt(1 - v * v) < 0.03, v
+
+
+def test_study8_cuts_and_quasi_static_cuts_follow_from_the_rows(demo):
+    _, results = demo
+    s8 = results["study8"]
+    h_half, kp = s8["half_thickness_m"], s8["kp_nm"]
+    for row, quasi in zip(s8["rows"], s8["quasi_static_cut_percent"], strict=True):
+        reading = row["reading"]
+        if reading["collocated"]:
+            ei = s8["link_bending_stiffness_nm2"] if reading["bare_patch"] \
+                else s8["patch_bending_stiffness_nm2"]
+            r = kp * h_half / ei
+            assert quasi == pytest.approx(100 * r / (1 + r), rel=REL)
+        else:
+            assert quasi is None
+        assert row["radius_delay0"] > 0 and row["radius_delay1"] > 0
+        matched = row["paper_case_and_relative_difference"]
+        if matched is not None:
+            case = s8["paper_cases"][matched[0]]
+            # (iv) matched the larger uncontrolled magnitude to the paper's peak.
+            hi, lo = row["uncontrolled_strain"]
+            assert max(hi, -lo) * 1e6 == pytest.approx(case["uncontrolled_microstrain"], rel=1e-4)
+            assert matched[1] == pytest.approx(
+                row["controlled_strain"][0] * 1e6 / case["controlled_microstrain"] - 1, rel=REL)
