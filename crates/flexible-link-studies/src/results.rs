@@ -7,10 +7,12 @@
 //! `_rad_s2` rad/s²; a strain is dimensionless (1, not µε). A figure that does not exist (a run
 //! that ends unsettled, a residual window the run does not reach) is `null`.
 
+use crate::sim::Trace;
 pub use crate::studies::campbell::CampbellResults;
 pub use crate::studies::free_vibration::FreeVibrationResults;
 pub use crate::studies::modes::ModesResults;
 pub use crate::studies::paper_numbers::PaperNumbersResults;
+use crate::system::LoopTrace;
 use serde::Serialize;
 use std::path::Path;
 
@@ -59,8 +61,36 @@ impl Results {
         }
     }
 
-    /// Writes `out/results.json`.
+    /// Every run with a trace, study by study.
+    fn runs(&self) -> Vec<&RunFigures> {
+        let mut runs = Vec::new();
+        if let Some(s) = &self.study3 {
+            runs.extend(s.rows.iter().flat_map(|r| [&r.model1, &r.model2]));
+        }
+        if let Some(s) = &self.study4 {
+            runs.extend(s.rows.iter().map(|r| &r.run));
+        }
+        if let Some(s) = &self.study5 {
+            runs.extend(s.runs.iter().map(|r| &r.2));
+        }
+        if let Some(s) = &self.study7 {
+            runs.extend(s.rows.iter().map(|r| &r.run));
+            runs.extend(s.authority.iter().map(|r| &r.run));
+        }
+        runs
+    }
+
+    /// Writes `out/results.json` and the runs' trace files under `out/traces/`.
     pub fn write(&self, out: &Path) -> Result<(), String> {
+        let dir = out.join("traces");
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        for run in self.runs() {
+            write_f64(&out.join(&run.trace.strain), &run.strain)?;
+            if let (Some(name), Some(v)) = (&run.trace.voltage, &run.voltage) {
+                write_f64(&out.join(name), v)?;
+            }
+        }
         let path = out.join("results.json");
         let text = serde_json::to_string_pretty(self)
             .map_err(|e| format!("Results::write: cannot serialise the results: {e}"))?;
@@ -104,6 +134,12 @@ pub struct RunFigures {
     pub max_voltage_v: Option<f64>,
     /// Time at the driver's limit [s].
     pub saturation_time_s: Option<f64>,
+    /// ε_k, for the trace file (written by [`Results::write`], not into the JSON).
+    #[serde(skip)]
+    strain: Vec<f64>,
+    /// E_k, for the trace file.
+    #[serde(skip)]
+    voltage: Option<Vec<f64>>,
 }
 
 /// What a study hands [`RunFigures::record`]: a trace at t_k = k·h and how to measure it.
@@ -134,8 +170,9 @@ fn write_f64(path: &Path, x: &[f64]) -> Result<(), String> {
 }
 
 impl RunFigures {
-    /// Computes the figures of `run` with `run_metrics` and writes its trace to `out/traces/`.
-    pub fn record(out: &Path, run: RunInput) -> Result<RunFigures, String> {
+    /// Computes the figures of `run` with `run_metrics` and keeps its samples for the trace
+    /// files [`Results::write`] writes under `traces/`.
+    pub fn record(run: RunInput) -> Result<RunFigures, String> {
         let n = run.strain.len();
         if run.t.len() != n || run.voltage.is_some_and(|v| v.len() != n) {
             return Err(format!(
@@ -156,19 +193,10 @@ impl RunFigures {
                 run.name, run.step
             ));
         }
-        let dir = out.join("traces");
-        std::fs::create_dir_all(&dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         let strain = format!("traces/{}.strain.f64", run.name);
-        write_f64(&out.join(&strain), run.strain)?;
-        let voltage = match run.voltage {
-            Some(v) => {
-                let name = format!("traces/{}.voltage.f64", run.name);
-                write_f64(&out.join(&name), v)?;
-                Some(name)
-            }
-            None => None,
-        };
+        let voltage = run
+            .voltage
+            .map(|_| format!("traces/{}.voltage.f64", run.name));
         Ok(RunFigures {
             trace: TraceFiles {
                 step_s: run.step,
@@ -192,6 +220,8 @@ impl RunFigures {
                 .voltage
                 .zip(run.limit)
                 .map(|(v, lim)| run_metrics::saturation_time(v, run.step, lim)),
+            strain: run.strain.to_vec(),
+            voltage: run.voltage.map(<[f64]>::to_vec),
         })
     }
 }
@@ -226,6 +256,8 @@ pub struct ProfileSamples {
 pub struct MovesResults {
     /// Profile B's duration with Table I and the calibrated set [s].
     pub profile_b_duration_s: Vec<(String, f64)>,
+    /// How many runs the search for each set's profile B took.
+    pub profile_b_runs: Vec<(String, usize)>,
     /// One row per (profile, set).
     pub rows: Vec<MoveRow>,
 }
@@ -245,6 +277,9 @@ pub struct MoveRow {
     pub model1: RunFigures,
     /// Model II's run.
     pub model2: RunFigures,
+    /// Both models' histories (the CSV's and the plot's; not in results.json).
+    #[serde(skip)]
+    pub traces: Vec<Trace>,
 }
 
 /// Study 4's figures.
@@ -271,6 +306,9 @@ pub struct ControlRow {
     pub peak_request_v: f64,
     /// The run.
     pub run: RunFigures,
+    /// The calibrated set's loop histories, for the CSV files and plots (not in results.json).
+    #[serde(skip)]
+    pub trace: Option<LoopTrace>,
 }
 
 /// Study 5's figures.

@@ -4,11 +4,10 @@
 use super::controllers::D1;
 use super::laws;
 use super::moves::cycloidal;
-use super::{
-    paper, progress, us, xy, Ctx, Driver, CALIBRATED, CONTROL_TIME, DRIVERS, TABLE1, V_MAX,
-};
+use super::{paper, progress, us, xy, Driver, CALIBRATED, CONTROL_TIME, DRIVERS, TABLE1, V_MAX};
 use crate::output::{fmt, fmt_opt, Table};
 use crate::plot::{Panel, Reference, Series, GREY, PALETTE};
+use crate::report::Report;
 use crate::results::{ControlResults, ControlRow, RunFigures, RunInput};
 use crate::sim::{ParamSet, H};
 use crate::system::{Case, LoopTrace, System};
@@ -29,7 +28,6 @@ fn voltage_range(d: &Driver) -> String {
 
 /// One control run, evaluated against the uncontrolled peak.
 pub(super) struct ControlResult {
-    pub(super) peak: f64,
     pub(super) reduction: f64,
     pub(super) settling: Option<f64>,
     /// The largest |E| the P law asked for, (Kp/d₁)·max |ε| over the samples it was given [V].
@@ -60,26 +58,22 @@ pub(super) fn control_run(
 /// Records a study 4 or 5 run's figures and trace for results.json: the settling band 2 % of
 /// `uncontrolled_peak`, saturation at [`V_MAX`].
 pub(super) fn record(
-    cx: &Ctx,
     name: String,
     r: &ControlResult,
     t_move: f64,
     uncontrolled_peak: f64,
 ) -> Result<RunFigures, String> {
-    RunFigures::record(
-        cx.out,
-        RunInput {
-            name,
-            t: &r.trace.t,
-            step: r.trace.step,
-            strain: &r.trace.strain,
-            voltage: Some(&r.trace.voltage),
-            move_end: t_move,
-            reference: Some(uncontrolled_peak),
-            limit: Some(V_MAX),
-            failed: r.trace.failure.is_some(),
-        },
-    )
+    RunFigures::record(RunInput {
+        name,
+        t: &r.trace.t,
+        step: r.trace.step,
+        strain: &r.trace.strain,
+        voltage: Some(&r.trace.voltage),
+        move_end: t_move,
+        reference: Some(uncontrolled_peak),
+        limit: Some(V_MAX),
+        failed: r.trace.failure.is_some(),
+    })
 }
 
 /// The figures of `tr` under the P law at `kp` (0: open loop), its settling band 2 % of
@@ -92,7 +86,6 @@ pub(super) fn evaluate(tr: LoopTrace, uncontrolled_peak: f64, kp: f64) -> Contro
         run_metrics::settling_time(&tr.t, &tr.strain, Some(uncontrolled_peak))
     };
     ControlResult {
-        peak,
         reduction: (1.0 - peak.abs() / uncontrolled_peak.abs()) * 100.0,
         settling,
         peak_request: kp / D1 * run_metrics::peak(&tr.strain),
@@ -107,15 +100,76 @@ fn paper_control(kp: f64, one_sided: bool) -> Option<f64> {
         .map(|c| c.2)
 }
 
-pub(super) fn study(
-    cx: &mut Ctx,
+/// Runs study 4: open loop and every (driver, gain) on each set's profile B (`fast` [s]), the
+/// calibrated set first.
+pub(super) fn run(
     system: &System,
     sets: &[ParamSet],
     fast: &[f64],
     started: Instant,
-) -> Result<(), String> {
+) -> Result<ControlResults, String> {
+    let mut rows = Vec::new();
+    for (k, set) in sets.iter().enumerate().rev() {
+        let t_move = fast[k];
+        // The histories are kept for the calibrated set's plots and CSV files only.
+        let keep = |tr: LoopTrace| (k == CALIBRATED).then_some(tr);
+        let unc = control_run(system, set, t_move, None)?;
+        let unc_peak = signed_peak(&unc.strain);
+        let unc_res = evaluate(unc, unc_peak, 0.0);
+        rows.push(ControlRow {
+            set: set.name.into(),
+            driver: "none".into(),
+            kp_nm: 0.0,
+            reduction_percent: unc_res.reduction,
+            peak_request_v: 0.0,
+            run: record(
+                format!("control_{}_none", set.key),
+                &unc_res,
+                t_move,
+                unc_peak,
+            )?,
+            trace: keep(unc_res.trace),
+        });
+        for d in DRIVERS {
+            for kp in KPS {
+                let r = evaluate(
+                    control_run(system, set, t_move, Some((d, kp)))?,
+                    unc_peak,
+                    kp,
+                );
+                rows.push(ControlRow {
+                    set: set.name.into(),
+                    driver: d.key.into(),
+                    kp_nm: kp,
+                    reduction_percent: r.reduction,
+                    peak_request_v: r.peak_request,
+                    run: record(
+                        format!("control_{}_{}_kp{kp}", set.key, d.key),
+                        &r,
+                        t_move,
+                        unc_peak,
+                    )?,
+                    trace: keep(r.trace),
+                });
+            }
+        }
+        progress(&format!("  control: {} set done", set.name), started);
+    }
+    Ok(ControlResults {
+        run_time_s: CONTROL_TIME,
+        rows,
+    })
+}
+
+/// Writes study 4's section, table, plots and CSV files.
+pub(super) fn write(
+    results: &ControlResults,
+    sets: &[ParamSet],
+    fast: &[f64],
+    report: &mut Report,
+) {
     let _ = write!(
-        cx.report,
+        report,
         "## 4. Vibration control\n\n\
          The paper's P law E = (Kp/d₁)(ε − ε_d), ε_d = 0, closed at 1 kHz through the three \
          packed FMUs as in study 7: `MotionProfile.fmu` gives θ̈ (the exact mean over the coming \
@@ -142,38 +196,26 @@ pub(super) fn study(
         "largest E asked [V]",
         "paper, measured peak [µε] (reduction)",
     ]);
-    let mut overview: Vec<(String, Driver, f64, LoopTrace)> = Vec::new();
+    let mut overview: Vec<(String, Driver, &LoopTrace)> = Vec::new();
     // Calibrated set: (reduction %, settling, peak |E| asked) per case, and the uncontrolled settling.
     let mut primary: Vec<(f64, Option<f64>, f64)> = Vec::new();
     let mut primary_unc_settling = None;
     let mut uncontrolled_trace = None;
-    let mut rows = Vec::new();
     for (k, set) in sets.iter().enumerate().rev() {
-        let t_move = fast[k];
-        let unc = control_run(system, set, t_move, None)?;
-        let unc_peak = signed_peak(&unc.strain);
-        let unc_res = evaluate(unc.clone(), unc_peak, 0.0);
-        rows.push(ControlRow {
-            set: set.name.into(),
-            driver: "none".into(),
-            kp_nm: 0.0,
-            reduction_percent: unc_res.reduction,
-            peak_request_v: 0.0,
-            run: record(
-                cx,
-                format!("control_{}_none", set.key),
-                &unc_res,
-                t_move,
-                unc_peak,
-            )?,
-        });
+        let set_rows: Vec<&ControlRow> =
+            results.rows.iter().filter(|r| r.set == set.name).collect();
+        let Some((unc_row, controlled)) = set_rows.split_first() else {
+            continue;
+        };
+        let unc_peak = unc_row.run.signed_peak_strain;
+        let unc_settling = unc_row.run.settling_time_s;
         t.row(vec![
             set.name.into(),
             "none".into(),
             "0".into(),
             fmt(us(unc_peak), 1),
             "0".into(),
-            fmt_opt(unc_res.settling, 2, &format!("> {CONTROL_TIME}")),
+            fmt_opt(unc_settling, 2, &format!("> {CONTROL_TIME}")),
             "0".into(),
             format!(
                 "{} (simulated {})",
@@ -181,148 +223,129 @@ pub(super) fn study(
                 paper::SIM_UNCONTROLLED
             ),
         ]);
-        let shown = t_move + SHOWN_AFTER_MOVE;
-        for d in DRIVERS {
-            for kp in KPS {
-                let r = evaluate(
-                    control_run(system, set, t_move, Some((d, kp)))?,
-                    unc_peak,
-                    kp,
-                );
-                let paper_ref = paper_control(kp, d.one_sided);
-                let mut paper_cell = paper_ref
-                    .map(|p| format!("{p} ({:.1}%)", paper::measured_reduction(p)))
-                    .unwrap_or_default();
-                if kp == paper::SIM_CONTROLLED_KP && d.one_sided {
-                    let _ = write!(
-                        paper_cell,
-                        "; simulated {} ({:.1}%)",
-                        paper::SIM_ONE_SIDED_600,
-                        (1.0 - paper::SIM_ONE_SIDED_600.abs() / paper::SIM_UNCONTROLLED.abs())
-                            * 100.0
-                    );
-                }
-                rows.push(ControlRow {
-                    set: set.name.into(),
-                    driver: d.key.into(),
-                    kp_nm: kp,
-                    reduction_percent: r.reduction,
-                    peak_request_v: r.peak_request,
-                    run: record(
-                        cx,
-                        format!("control_{}_{}_kp{kp}", set.key, d.key),
-                        &r,
-                        t_move,
-                        unc_peak,
-                    )?,
-                });
-                t.row(vec![
-                    set.name.into(),
-                    d.name.into(),
-                    format!("{kp}"),
-                    fmt(us(r.peak), 1),
-                    fmt(r.reduction, 1),
-                    fmt_opt(r.settling, 2, &format!("> {CONTROL_TIME}")),
-                    fmt(r.peak_request, 0),
+        let shown = fast[k] + SHOWN_AFTER_MOVE;
+        for row in controlled {
+            let Some(d) = DRIVERS.iter().copied().find(|d| d.key == row.driver) else {
+                continue;
+            };
+            let (kp, peak, settling) = (
+                row.kp_nm,
+                row.run.signed_peak_strain,
+                row.run.settling_time_s,
+            );
+            let paper_ref = paper_control(kp, d.one_sided);
+            let mut paper_cell = paper_ref
+                .map(|p| format!("{p} ({:.1}%)", paper::measured_reduction(p)))
+                .unwrap_or_default();
+            if kp == paper::SIM_CONTROLLED_KP && d.one_sided {
+                let _ = write!(
                     paper_cell,
-                ]);
-                if k == CALIBRATED {
-                    let name = format!("control_{}_kp{kp}", d.key);
-                    let n = ((shown / H).round() as usize + 1).min(r.trace.t.len());
-                    cx.csv(
-                        &format!("{name}.csv"),
-                        &[
-                            "t_s",
-                            "strain_uncontrolled",
-                            "strain_controlled",
-                            "voltage_applied_V",
-                        ],
-                        &[
-                            &r.trace.t[..n],
-                            &unc.strain[..n.min(unc.strain.len())],
-                            &r.trace.strain[..n],
-                            &r.trace.voltage[..n],
-                        ],
-                    )?;
-                    let mut p1 = Panel::new(
-                        format!(
-                            "Kp = {kp} N·m, {} driver (calibrated, profile B): gauge strain",
-                            d.name
-                        ),
-                        "time t [s]",
-                        "strain ε [µε]",
-                    );
-                    p1.series.push(Series::line(
-                        format!("uncontrolled (peak {:.1} µε)", us(unc_peak)),
-                        xy(&unc.t, &unc.strain, 1e6, shown),
-                        GREY,
-                    ));
-                    p1.series.push(Series::line(
-                        format!(
-                            "P control (peak {:.1} µε, settles in {})",
-                            us(r.peak),
-                            fmt_opt(r.settling, 2, "—")
-                                + if r.settling.is_some() { " s" } else { "" }
-                        ),
-                        xy(&r.trace.t, &r.trace.strain, 1e6, shown),
-                        PALETTE[1],
-                    ));
-                    let sign = unc_peak.signum();
-                    p1.h_refs.push(Reference {
-                        label: format!(
-                            "paper, measured uncontrolled |peak| {} µε",
-                            paper::MEAS_UNCONTROLLED.abs()
-                        ),
-                        value: sign * paper::MEAS_UNCONTROLLED.abs(),
-                        color: GREY,
-                    });
-                    if let Some(p) = paper_ref {
-                        p1.h_refs.push(Reference {
-                            label: format!("paper, measured controlled |peak| {} µε", p.abs()),
-                            value: sign * p.abs(),
-                            color: PALETTE[3],
-                        });
-                    }
-                    let band = 0.02 * us(unc_peak).abs();
-                    for (i, b) in [band, -band].into_iter().enumerate() {
-                        p1.h_refs.push(Reference {
-                            label: if i == 0 {
-                                format!("±2% of the uncontrolled peak (±{band:.1} µε)")
-                            } else {
-                                String::new()
-                            },
-                            value: b,
-                            color: PALETTE[2],
-                        });
-                    }
-                    let mut p2 = Panel::new(
-                        "Voltage applied by the driver",
-                        "time t [s]",
-                        "actuator voltage E [V]",
-                    );
-                    p2.series.push(Series::line(
-                        "E after the driver's limits",
-                        xy(&r.trace.t, &r.trace.voltage, 1.0, shown),
-                        PALETTE[0],
-                    ));
-                    p2.y_range = Some((-165.0, 165.0));
-                    cx.plot(&format!("{name}.png"), vec![p1, p2], 1100, 850)?;
-                    primary.push((r.reduction, r.settling, r.peak_request));
-                    overview.push((format!("Kp = {kp} N·m"), d, kp, r.trace));
-                }
+                    "; simulated {} ({:.1}%)",
+                    paper::SIM_ONE_SIDED_600,
+                    (1.0 - paper::SIM_ONE_SIDED_600.abs() / paper::SIM_UNCONTROLLED.abs()) * 100.0
+                );
             }
+            t.row(vec![
+                set.name.into(),
+                d.name.into(),
+                format!("{kp}"),
+                fmt(us(peak), 1),
+                fmt(row.reduction_percent, 1),
+                fmt_opt(settling, 2, &format!("> {CONTROL_TIME}")),
+                fmt(row.peak_request_v, 0),
+                paper_cell,
+            ]);
+            let (Some(unc), Some(tr)) = (&unc_row.trace, &row.trace) else {
+                continue;
+            };
+            let name = format!("control_{}_kp{kp}", d.key);
+            let n = ((shown / H).round() as usize + 1).min(tr.t.len());
+            report.csv(
+                &format!("{name}.csv"),
+                &[
+                    "t_s",
+                    "strain_uncontrolled",
+                    "strain_controlled",
+                    "voltage_applied_V",
+                ],
+                &[
+                    &tr.t[..n],
+                    &unc.strain[..n.min(unc.strain.len())],
+                    &tr.strain[..n],
+                    &tr.voltage[..n],
+                ],
+            );
+            let mut p1 = Panel::new(
+                format!(
+                    "Kp = {kp} N·m, {} driver (calibrated, profile B): gauge strain",
+                    d.name
+                ),
+                "time t [s]",
+                "strain ε [µε]",
+            );
+            p1.series.push(Series::line(
+                format!("uncontrolled (peak {:.1} µε)", us(unc_peak)),
+                xy(&unc.t, &unc.strain, 1e6, shown),
+                GREY,
+            ));
+            p1.series.push(Series::line(
+                format!(
+                    "P control (peak {:.1} µε, settles in {})",
+                    us(peak),
+                    fmt_opt(settling, 2, "—") + if settling.is_some() { " s" } else { "" }
+                ),
+                xy(&tr.t, &tr.strain, 1e6, shown),
+                PALETTE[1],
+            ));
+            let sign = unc_peak.signum();
+            p1.h_refs.push(Reference {
+                label: format!(
+                    "paper, measured uncontrolled |peak| {} µε",
+                    paper::MEAS_UNCONTROLLED.abs()
+                ),
+                value: sign * paper::MEAS_UNCONTROLLED.abs(),
+                color: GREY,
+            });
+            if let Some(p) = paper_ref {
+                p1.h_refs.push(Reference {
+                    label: format!("paper, measured controlled |peak| {} µε", p.abs()),
+                    value: sign * p.abs(),
+                    color: PALETTE[3],
+                });
+            }
+            let band = 0.02 * us(unc_peak).abs();
+            for (i, b) in [band, -band].into_iter().enumerate() {
+                p1.h_refs.push(Reference {
+                    label: if i == 0 {
+                        format!("±2% of the uncontrolled peak (±{band:.1} µε)")
+                    } else {
+                        String::new()
+                    },
+                    value: b,
+                    color: PALETTE[2],
+                });
+            }
+            let mut p2 = Panel::new(
+                "Voltage applied by the driver",
+                "time t [s]",
+                "actuator voltage E [V]",
+            );
+            p2.series.push(Series::line(
+                "E after the driver's limits",
+                xy(&tr.t, &tr.voltage, 1.0, shown),
+                PALETTE[0],
+            ));
+            p2.y_range = Some((-165.0, 165.0));
+            report.plot(&format!("{name}.png"), vec![p1, p2], 1100, 850);
+            primary.push((row.reduction_percent, settling, row.peak_request_v));
+            overview.push((format!("Kp = {kp} N·m"), d, tr));
         }
         if k == CALIBRATED {
-            uncontrolled_trace = Some(unc);
-            primary_unc_settling = unc_res.settling;
+            uncontrolled_trace = unc_row.trace.as_ref();
+            primary_unc_settling = unc_settling;
         }
-        progress(&format!("  control: {} set done", set.name), started);
     }
-    cx.results.study4 = Some(ControlResults {
-        run_time_s: CONTROL_TIME,
-        rows,
-    });
-    cx.table(
+    report.table(
         &format!(
             "4. P control on the 90° move (profile B: T = {:.4} s calibrated, {:.4} s Table I)",
             fast[CALIBRATED], fast[TABLE1]
@@ -330,7 +353,9 @@ pub(super) fn study(
         &t,
     );
     // The overview: both drivers, all gains, calibrated set.
-    let unc = uncontrolled_trace.ok_or("no uncontrolled run")?;
+    let Some(unc) = uncontrolled_trace else {
+        return;
+    };
     let shown = fast[CALIBRATED] + SHOWN_AFTER_MOVE;
     let mut panels = Vec::new();
     for d in DRIVERS {
@@ -344,7 +369,7 @@ pub(super) fn study(
             xy(&unc.t, &unc.strain, 1e6, shown),
             GREY,
         ));
-        for (i, (label, _, _, tr)) in overview.iter().filter(|o| o.1.key == d.key).enumerate() {
+        for (i, (label, _, tr)) in overview.iter().filter(|o| o.1.key == d.key).enumerate() {
             p.series.push(Series::line(
                 label.clone(),
                 xy(&tr.t, &tr.strain, 1e6, shown),
@@ -370,9 +395,9 @@ pub(super) fn study(
         }
         panels.push(p);
     }
-    cx.plot("control_overview.png", panels, 1100, 900)?;
+    report.plot("control_overview.png", panels, 1100, 900);
     let _ = write!(
-        cx.report,
+        report,
         "![control overview](control_overview.png)\n\n\
          One plot per case: {}. CSV: `control_*.csv` (the first {SHOWN_AFTER_MOVE} s after the \
          move, the voltage in a row the one held from that row's t for 1 ms; the settling times \
@@ -408,7 +433,7 @@ pub(super) fn study(
     let gauge = geometry.gauge_position;
     let d1 = D1;
     let _ = write!(
-        cx.report,
+        report,
         "**What this shows, and why it differs from the paper.** With the calibrated set, P \
          control lowers the peak by only {red_lo:.1}–{red_hi:.1}% (the paper measured {paper_lo:.0}–{paper_hi:.0}% and \
          simulated {paper_sim:.0}%), and it does not shorten the 2% settling time: {} s uncontrolled, \
@@ -435,5 +460,4 @@ pub(super) fn study(
         fmt_opt(primary_unc_settling, 2, "—"),
         V_MAX * d1,
     );
-    Ok(())
 }

@@ -76,24 +76,21 @@ impl Row {
 }
 
 /// Records `tr` (a run on `mv` at E_max = [`V_MAX`]) for results.json as `name`.
-fn record(cx: &Ctx, name: String, tr: &LoopTrace, mv: Move) -> Result<RunFigures, String> {
-    RunFigures::record(
-        cx.out,
-        RunInput {
-            name,
-            t: &tr.t,
-            step: tr.step,
-            strain: &tr.strain,
-            voltage: Some(&tr.voltage),
-            move_end: mv.duration,
-            reference: None,
-            limit: Some(V_MAX),
-            failed: tr.failure.is_some(),
-        },
-    )
+fn record(name: String, tr: &LoopTrace, mv: Move) -> Result<RunFigures, String> {
+    RunFigures::record(RunInput {
+        name,
+        t: &tr.t,
+        step: tr.step,
+        strain: &tr.strain,
+        voltage: Some(&tr.voltage),
+        move_end: mv.duration,
+        reference: None,
+        limit: Some(V_MAX),
+        failed: tr.failure.is_some(),
+    })
 }
 
-fn measure(cx: &Ctx, system: &System, set: &ParamSet, mv: Move, law: &Law) -> Result<Row, String> {
+fn measure(system: &System, set: &ParamSet, mv: Move, law: &Law) -> Result<Row, String> {
     let tr = system.run(&Case::at_1khz(
         set,
         mv,
@@ -107,7 +104,7 @@ fn measure(cx: &Ctx, system: &System, set: &ParamSet, mv: Move, law: &Law) -> Re
     }
     let name = format!("controllers_{}_{}_{}", set.key, mv.key, law.key);
     Ok(Row {
-        figures: record(cx, name, &tr, mv)?,
+        figures: record(name, &tr, mv)?,
         trace: tr,
     })
 }
@@ -196,7 +193,7 @@ pub(super) fn study(
                 }
             }
             for mv in MOVES {
-                let r = measure(cx, system, set, mv, law)?;
+                let r = measure(system, set, mv, law)?;
                 let fig = &r.figures;
                 t.row(vec![
                     set.name.into(),
@@ -407,8 +404,7 @@ fn authority(
             ))
         };
         let open_trace = run(0.0, 0.0)?;
-        let open =
-            record(cx, format!("authority_{}_open", set.key), &open_trace, mv)?.peak_abs_strain;
+        let open = record(format!("authority_{}_open", set.key), &open_trace, mv)?.peak_abs_strain;
         for rule in [GainRule::Scaled, GainRule::Fixed] {
             let mut points = Vec::new();
             for s in AUTHORITY {
@@ -424,7 +420,7 @@ fn authority(
                         "fixed"
                     }
                 );
-                let fig = record(cx, name, &tr, mv)?;
+                let fig = record(name, &tr, mv)?;
                 let cut = if tr.failure.is_some() {
                     f64::NAN
                 } else {

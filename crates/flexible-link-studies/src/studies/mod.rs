@@ -67,17 +67,14 @@ const DRIVERS: [Driver; 2] = [
     },
 ];
 
-/// What the studies run on and write into: the FMU they run, the output directory (for the
-/// traces `results.json` points to), the report and what `results.json` gets.
-struct Ctx<'a> {
-    fmu: &'a Fmu,
-    out: &'a Path,
+/// What the studies write into: the report and what `results.json` gets.
+struct Ctx {
     report: Report,
     /// What `results.json` gets.
     results: Results,
 }
 
-impl Ctx<'_> {
+impl Ctx {
     fn csv(&mut self, name: &str, header: &[&str], columns: &[&[f64]]) -> Result<(), String> {
         self.report.csv(name, header, columns);
         Ok(())
@@ -116,8 +113,6 @@ fn xy(t: &[f64], y: &[f64], scale: f64, t_max: f64) -> Vec<(f64, f64)> {
 /// Runs studies 1–8 and writes `out/report.md`; returns the terminal summary.
 pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Result<String, String> {
     let mut cx = Ctx {
-        fmu,
-        out,
         report: Report::new(),
         results: Results::new(),
     };
@@ -150,15 +145,22 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
     free_vibration::write(&study2, &mut cx.report);
     cx.results.study2 = Some(study2);
     progress("study 3: the 90° move (profile B by bisection)", started);
-    let fast = moves::study(&mut cx, &sets)?;
+    let study3 = moves::run(fmu, &sets)?;
+    moves::write(&study3, &sets, &mut cx.report);
+    let fast = moves::fast_durations(&study3);
+    cx.results.study3 = Some(study3);
     // Studies 4, 5, 7 and 8 close their loops through the controller and motion FMUs.
     let beside = fmu_path.parent().unwrap_or(Path::new("."));
     let system = System::open(fmu, beside);
     if let Ok(system) = &system {
         progress("study 4: P control", started);
-        control::study(&mut cx, system, &sets, &fast, started)?;
+        let study4 = control::run(system, &sets, &fast, started)?;
+        control::write(&study4, &sets, &fast, &mut cx.report);
+        cx.results.study4 = Some(study4);
         progress("study 5: gain study", started);
-        gains::study(&mut cx, system, primary, fast[CALIBRATED], started)?;
+        let study5 = gains::run(system, primary, fast[CALIBRATED], started)?;
+        gains::write(&study5, &mut cx.report);
+        cx.results.study5 = Some(study5);
     }
     progress("study 6: Campbell diagram", started);
     let study6 = campbell::run(fmu, primary, fast[CALIBRATED])?;

@@ -1,9 +1,10 @@
 //! Study 3: the 90° move, uncontrolled: the paper's literal profile A and profile B, whose
 //! duration is found through the FMU so that Model II's peak strain is the measured one.
 
-use super::{paper, us, xy, Ctx, CALIBRATED, TABLE1};
+use super::{paper, us, xy, CALIBRATED, TABLE1};
 use crate::output::{fmt, Table};
 use crate::plot::{Panel, Reference, Series, GREY, PALETTE};
+use crate::report::Report;
 use crate::results::{MoveRow, MovesResults, ProfileSamples, RunFigures, RunInput};
 use crate::sim::{self, ParamSet, Trace, H};
 use crate::system::Move;
@@ -88,17 +89,74 @@ fn move_traces(fmu: &Fmu, set: &ParamSet, t_move: f64) -> Result<[Trace; 2], Str
     Ok([run(1)?, run(2)?])
 }
 
-pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String> {
+/// Runs study 3: profile B's search for each set, then both profiles with both models.
+pub(super) fn run(fmu: &Fmu, sets: &[ParamSet]) -> Result<MovesResults, String> {
     let target = paper::MEAS_UNCONTROLLED.abs() * 1e-6;
     let mut fast = Vec::new();
     let mut evals = Vec::new();
     for set in sets {
-        let (t, n) = fast_move_duration(cx.fmu, set, target)?;
+        let (t, n) = fast_move_duration(fmu, set, target)?;
         fast.push(t);
         evals.push(n);
     }
+    let mut results = MovesResults {
+        profile_b_duration_s: sets
+            .iter()
+            .zip(&fast)
+            .map(|(s, &t)| (s.name.to_string(), t))
+            .collect(),
+        profile_b_runs: sets
+            .iter()
+            .zip(&evals)
+            .map(|(s, &n)| (s.name.to_string(), n))
+            .collect(),
+        rows: Vec::new(),
+    };
+    for (profile, durations) in [
+        ("A", [paper::MOVE_TIME; 2]),
+        ("B", [fast[TABLE1], fast[CALIBRATED]]),
+    ] {
+        for (k, set) in sets.iter().enumerate() {
+            let tr = move_traces(fmu, set, durations[k])?;
+            let [model1, model2] = [0, 1].map(|m| {
+                RunFigures::record(RunInput {
+                    name: format!("move_{profile}_{}_model{}", set.key, m + 1),
+                    t: &tr[m].t,
+                    step: H,
+                    strain: &tr[m].strain,
+                    voltage: None,
+                    move_end: durations[k],
+                    reference: None,
+                    limit: None,
+                    failed: tr[m].failure.is_some(),
+                })
+            });
+            results.rows.push(MoveRow {
+                profile: profile.into(),
+                set: set.name.into(),
+                duration_s: durations[k],
+                max_acceleration_rad_s2: 2.0 * PI * paper::MOVE_ANGLE / durations[k].powi(2),
+                model1: model1?,
+                model2: model2?,
+                traces: tr.into(),
+            });
+        }
+    }
+    Ok(results)
+}
+
+/// Profile B's durations [Table I, calibrated] [s], which later studies move by.
+pub(super) fn fast_durations(r: &MovesResults) -> Vec<f64> {
+    r.profile_b_duration_s.iter().map(|(_, t)| *t).collect()
+}
+
+/// Writes study 3's section, table, plots and CSV files; `sets` are the runs' sets (for the
+/// files' keys).
+pub(super) fn write(r: &MovesResults, sets: &[ParamSet], report: &mut Report) {
+    let fast = fast_durations(r);
+    let evals: Vec<usize> = r.profile_b_runs.iter().map(|(_, n)| *n).collect();
     let _ = write!(
-        cx.report,
+        report,
         "## 3. The 90° move\n\n\
          The motor turns Θ = π/2 with a cycloidal profile θ̈(t) = (2πΘ/T²) sin(2πt/T) for \
          0 ≤ t < T (θ̇ and θ̈ zero at both ends), held over each 1 ms step at its exact mean over \
@@ -126,56 +184,22 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
         "Model II peak ε [µε]",
         "paper [µε]",
     ]);
-    let mut sign = 0.0;
-    let mut results = MovesResults {
-        profile_b_duration_s: sets
-            .iter()
-            .zip(&fast)
-            .map(|(s, &t)| (s.name.to_string(), t))
-            .collect(),
-        rows: Vec::new(),
-    };
-    for (profile, durations) in [
-        ("A", [paper::MOVE_TIME; 2]),
-        ("B", [fast[TABLE1], fast[CALIBRATED]]),
-    ] {
-        let mut traces = Vec::new();
-        for (k, set) in sets.iter().enumerate() {
-            let tr = move_traces(cx.fmu, set, durations[k])?;
-            let [model1, model2] = [0, 1].map(|m| {
-                RunFigures::record(
-                    cx.out,
-                    RunInput {
-                        name: format!("move_{profile}_{}_model{}", set.key, m + 1),
-                        t: &tr[m].t,
-                        step: H,
-                        strain: &tr[m].strain,
-                        voltage: None,
-                        move_end: durations[k],
-                        reference: None,
-                        limit: None,
-                        failed: tr[m].failure.is_some(),
-                    },
-                )
-            });
-            let (model1, model2) = (model1?, model2?);
-            let peaks = [model1.signed_peak_strain, model2.signed_peak_strain];
-            results.rows.push(MoveRow {
-                profile: profile.into(),
-                set: set.name.into(),
-                duration_s: durations[k],
-                max_acceleration_rad_s2: 2.0 * PI * paper::MOVE_ANGLE / durations[k].powi(2),
-                model1,
-                model2,
-            });
-            if profile == "B" && k == CALIBRATED {
-                sign = peaks[1].signum();
-            }
+    // The sign of the calibrated profile B's Model II peak: the acceleration phase's strain.
+    let sign = r
+        .rows
+        .iter()
+        .find(|row| row.profile == "B" && row.set == sets[CALIBRATED].name)
+        .map_or(0.0, |row| row.model2.signed_peak_strain.signum());
+    for profile in ["A", "B"] {
+        let rows: Vec<&MoveRow> = r.rows.iter().filter(|row| row.profile == profile).collect();
+        for (row, set) in rows.iter().zip(sets) {
+            let (tr, duration) = (&row.traces, row.duration_s);
+            let peaks = [row.model1.signed_peak_strain, row.model2.signed_peak_strain];
             t.row(vec![
                 profile.into(),
                 set.name.into(),
-                fmt(durations[k], 4),
-                fmt(2.0 * PI * paper::MOVE_ANGLE / durations[k].powi(2), 2),
+                fmt(duration, 4),
+                fmt(row.max_acceleration_rad_s2, 2),
                 fmt(us(peaks[0]), 1),
                 fmt(us(peaks[1]), 1),
                 if profile == "B" {
@@ -188,7 +212,7 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
                     String::new()
                 },
             ]);
-            cx.csv(
+            report.csv(
                 &format!("move_{profile}_{}.csv", set.key),
                 &[
                     "t_s",
@@ -204,10 +228,10 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
                     &tr[0].strain,
                     &tr[1].strain,
                 ],
-            )?;
-            traces.push(tr);
+            );
         }
-        let dur = durations[CALIBRATED];
+        let traces: Vec<&[Trace]> = rows.iter().map(|row| row.traces.as_slice()).collect();
+        let dur = rows[CALIBRATED].duration_s;
         let mut p1 = Panel::new(
             format!(
                 "Profile {profile}: π/2 in T = {dur:.4} s (calibrated), uncontrolled gauge strain"
@@ -262,15 +286,14 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
             ),
             PALETTE[2],
         ));
-        cx.plot(&format!("move_{profile}.png"), vec![p1, p2], 1100, 850)?;
+        report.plot(&format!("move_{profile}.png"), vec![p1, p2], 1100, 850);
     }
-    cx.table(
+    report.table(
         "3. The 90° move, uncontrolled: signed peak gauge strain",
         &t,
     );
-    cx.results.study3 = Some(results);
     let _ = write!(
-        cx.report,
+        report,
         "Profile A is far too gentle to give the paper's strains: its peak acceleration is \
          {:.2} rad/s², and the strain it causes is quasi-static and a few µε. The paper's \
          {measured_signed} µε needs the much faster profile B (or the paper's own measured θ̈(t), whose \
@@ -291,7 +314,6 @@ pub(super) fn study(cx: &mut Ctx, sets: &[ParamSet]) -> Result<Vec<f64>, String>
         measured_signed = format!("{}", paper::MEAS_UNCONTROLLED).replace('-', "−"),
         t_paper = paper::MOVE_TIME,
     );
-    Ok(fast)
 }
 
 /// The motion crate's three shapes sampled across a move and beyond its ends, for the Python
