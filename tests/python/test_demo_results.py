@@ -90,16 +90,18 @@ def _runs(results: dict):
         yield f"7 {row['set']} {row['motion']} {row['law']}", row["run"]
     for row in results["study7"]["authority"]:
         yield f"7b {row['set']} {row['rule']} {row['factor']}", row["run"]
+    for set_name, run in results["study7"]["authority_open"]:
+        yield f"7o {set_name}", run
 
 
 def test_every_study_is_in_the_results(demo):
     _, results = demo
-    counts = {s: 0 for s in ("3", "4", "5", "7", "7b")}
+    counts = {s: 0 for s in ("3", "4", "5", "7", "7b", "7o")}
     for label, _ in _runs(results):
         counts[label.split()[0]] += 1
     # 2 profiles × 2 sets × 2 models; 2 sets × (1 + 2 drivers × 3 gains); 2 drivers × 7 gains;
-    # 2 sets × 2 moves × 6 laws; 2 sets × 2 rules × 10 factors.
-    assert counts == {"3": 8, "4": 14, "5": 14, "7": 24, "7b": 40}, counts
+    # 2 sets × 2 moves × 6 laws; 2 sets × 2 rules × 10 factors; the sweep's open loop per set.
+    assert counts == {"3": 8, "4": 14, "5": 14, "7": 24, "7b": 40, "7o": 2}, counts
 
 
 def test_python_metrics_recompute_every_figure_of_every_study(demo):
@@ -108,7 +110,7 @@ def test_python_metrics_recompute_every_figure_of_every_study(demo):
     for label, run in _runs(results):
         _check_run(out, run, label)
         checked += 1
-    assert checked == 100
+    assert checked == 102
 
 
 def test_study_figures_derived_from_the_runs_agree(demo):
@@ -127,7 +129,9 @@ def test_study_figures_derived_from_the_runs_agree(demo):
         i = s5["kp_nm"].index(kp)
         assert dict(s5["peak_abs_strain"])[driver][i] == run["peak_abs_strain"]
         assert dict(s5["settling_time_s"])[driver][i] == run["settling_time_s"]
+    opens = dict(results["study7"]["authority_open"])
     for row in results["study7"]["authority"]:
+        assert row["open_peak_abs_strain"] == opens[row["set"]]["peak_abs_strain"]
         if math.isfinite(row["cut_percent"] or math.nan):
             cut = (1 - row["run"]["peak_abs_strain"] / row["open_peak_abs_strain"]) * 100
             assert row["cut_percent"] == pytest.approx(cut, rel=REL, abs=1e-12)

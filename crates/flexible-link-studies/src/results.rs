@@ -76,6 +76,7 @@ impl Results {
         if let Some(s) = &self.study7 {
             runs.extend(s.rows.iter().map(|r| &r.run));
             runs.extend(s.authority.iter().map(|r| &r.run));
+            runs.extend(s.authority_open.iter().map(|r| &r.1));
         }
         runs
     }
@@ -334,6 +335,9 @@ pub struct ControllerResults {
     pub rows: Vec<ControllerRow>,
     /// The authority sweep.
     pub authority: Vec<AuthorityRow>,
+    /// Per set, the sweep's open-loop run on the bang-bang move, whose peak the cuts are
+    /// against.
+    pub authority_open: Vec<(String, RunFigures)>,
 }
 
 /// A row of study 7's table.
@@ -353,6 +357,16 @@ pub struct ControllerRow {
     pub radius_delay1: f64,
     /// The run.
     pub run: RunFigures,
+    /// The parameter set's file-name key (not in results.json).
+    #[serde(skip)]
+    pub set_key: String,
+    /// The law's file-name key (not in results.json).
+    #[serde(skip)]
+    pub law_key: String,
+    /// The loop's histories on the bang-bang move, for the CSV files and the plot (not in
+    /// results.json).
+    #[serde(skip)]
+    pub trace: Option<LoopTrace>,
 }
 
 /// A row of study 7's authority sweep.

@@ -122,11 +122,6 @@ pub struct LoopTrace {
 }
 
 impl LoopTrace {
-    /// Peak |ε| ([`run_metrics::peak`]).
-    pub fn peak(&self) -> f64 {
-        run_metrics::peak(&self.strain)
-    }
-
     /// The largest ε and the most negative one, (max ε, min ε).
     pub fn extremes(&self) -> (f64, f64) {
         self.strain
@@ -453,11 +448,15 @@ mod tests {
             worst = worst.max((eps - tr.strain[i]).abs());
             x = &dm.phi * &x + dm.gamma.column(0) * a + dm.gamma.column(1) * e;
         }
-        assert!(tr.peak() > 1e-6, "{}", tr.peak());
         assert!(
-            worst < 1e-4 * tr.peak(),
+            run_metrics::peak(&tr.strain) > 1e-6,
+            "{}",
+            run_metrics::peak(&tr.strain)
+        );
+        assert!(
+            worst < 1e-4 * run_metrics::peak(&tr.strain),
             "largest difference {worst} against a peak {}",
-            tr.peak()
+            run_metrics::peak(&tr.strain)
         );
     }
 }

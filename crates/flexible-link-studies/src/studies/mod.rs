@@ -19,8 +19,6 @@ mod moves;
 pub mod paper;
 pub(crate) mod paper_numbers;
 
-use super::output::Table;
-use super::plot::Panel;
 use super::report::Report;
 use super::results::Results;
 use super::system::System;
@@ -67,30 +65,6 @@ const DRIVERS: [Driver; 2] = [
     },
 ];
 
-/// What the studies write into: the report and what `results.json` gets.
-struct Ctx {
-    report: Report,
-    /// What `results.json` gets.
-    results: Results,
-}
-
-impl Ctx {
-    fn csv(&mut self, name: &str, header: &[&str], columns: &[&[f64]]) -> Result<(), String> {
-        self.report.csv(name, header, columns);
-        Ok(())
-    }
-
-    fn plot(&mut self, name: &str, panels: Vec<Panel>, w: u32, h: u32) -> Result<(), String> {
-        self.report.plot(name, panels, w, h);
-        Ok(())
-    }
-
-    /// A table into both the report and the terminal summary.
-    fn table(&mut self, title: &str, t: &Table) {
-        self.report.table(title, t);
-    }
-}
-
 /// A strain in µε.
 fn us(strain: f64) -> f64 {
     strain * 1e6
@@ -112,13 +86,11 @@ fn xy(t: &[f64], y: &[f64], scale: f64, t_max: f64) -> Vec<(f64, f64)> {
 
 /// Runs studies 1–8 and writes `out/report.md`; returns the terminal summary.
 pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Result<String, String> {
-    let mut cx = Ctx {
-        report: Report::new(),
-        results: Results::new(),
-    };
-    cx.results.profiles = moves::profile_samples()?;
+    let mut report = Report::new();
+    let mut results = Results::new();
+    results.profiles = moves::profile_samples()?;
     let _ = write!(
-        cx.report,
+        report,
         "# FlexibleLinkPiezo: the paper's studies through the FMU\n\n\
          Written by `cargo fmu demo`. Every simulated number below comes from the packed \
          `{}` (GUID `{}`), unzipped and loaded as an FMI 2.0 Co-Simulation master loads it: \
@@ -136,48 +108,50 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
 
     progress("study 1: natural frequencies and calibration", started);
     let study1 = modes::run(fmu)?;
-    modes::write(&study1, &mut cx.report);
+    modes::write(&study1, &mut report);
     let sets = study1.sets.clone();
-    cx.results.study1 = Some(study1);
+    results.study1 = Some(study1);
     let primary = &sets[CALIBRATED];
     progress("study 2: free vibration and FFT", started);
     let study2 = free_vibration::run(fmu, &sets)?;
-    free_vibration::write(&study2, &mut cx.report);
-    cx.results.study2 = Some(study2);
+    free_vibration::write(&study2, &mut report);
+    results.study2 = Some(study2);
     progress("study 3: the 90° move (profile B by bisection)", started);
     let study3 = moves::run(fmu, &sets)?;
-    moves::write(&study3, &sets, &mut cx.report);
+    moves::write(&study3, &sets, &mut report);
     let fast = moves::fast_durations(&study3);
-    cx.results.study3 = Some(study3);
+    results.study3 = Some(study3);
     // Studies 4, 5, 7 and 8 close their loops through the controller and motion FMUs.
     let beside = fmu_path.parent().unwrap_or(Path::new("."));
     let system = System::open(fmu, beside);
     if let Ok(system) = &system {
         progress("study 4: P control", started);
         let study4 = control::run(system, &sets, &fast, started)?;
-        control::write(&study4, &sets, &fast, &mut cx.report);
-        cx.results.study4 = Some(study4);
+        control::write(&study4, &sets, &fast, &mut report);
+        results.study4 = Some(study4);
         progress("study 5: gain study", started);
         let study5 = gains::run(system, primary, fast[CALIBRATED], started)?;
-        gains::write(&study5, &mut cx.report);
-        cx.results.study5 = Some(study5);
+        gains::write(&study5, &mut report);
+        results.study5 = Some(study5);
     }
     progress("study 6: Campbell diagram", started);
     let study6 = campbell::run(fmu, primary, fast[CALIBRATED])?;
-    campbell::write(&study6, &mut cx.report);
-    cx.results.study6 = Some(study6);
+    campbell::write(&study6, &mut report);
+    results.study6 = Some(study6);
     match &system {
         Ok(system) => {
             progress("study 7: controllers through the three FMUs", started);
-            controllers::study(&mut cx, system, &sets, started)?;
+            let study7 = controllers::run(system, &sets, started)?;
+            controllers::write(&study7, &sets, &mut report);
+            results.study7 = Some(study7);
             progress("study 8: the paper's P-control cut", started);
             let study8 = paper_numbers::run(system, &sets, &fast)?;
-            paper_numbers::write(&study8, &mut cx.report);
-            cx.results.study8 = Some(study8);
+            paper_numbers::write(&study8, &mut report);
+            results.study8 = Some(study8);
         }
         Err(e) => {
             let _ = write!(
-                cx.report,
+                report,
                 "## 4.–8. Control\n\nStudies 4, 5, 7 and 8 not run: the controller and motion \
                  FMUs are not beside the plant's ({e}); `cargo fmu build` packs all three.\n\n"
             );
@@ -185,11 +159,11 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
     }
 
     let _ = write!(
-        cx.report,
+        report,
         "---\nThe whole demo took {:.1} s. Re-running `cargo fmu demo` replaces this directory.\n",
         started.elapsed().as_secs_f64()
     );
-    cx.results.write(out)?;
-    cx.report.save(out)?;
-    Ok(cx.report.summary().to_string())
+    results.write(out)?;
+    report.save(out)?;
+    Ok(report.summary().to_string())
 }
