@@ -1,10 +1,11 @@
 //! `results.json`: the figures of the report, named and with their units, one typed struct per
-//! study, and the traces the figures are computed from (raw little-endian f64 files under
+//! study (studies 3, 4, 5 and 7 here, beside the runs' figures they share; studies 1, 2, 6 and 8
+//! in their own modules), and the traces the figures are computed from (raw little-endian f64 files under
 //! `traces/`), so that another implementation of the metrics (`flexlink_piezo.metrics`, in
 //! tests/python/test_demo_results.py) can recompute every figure from the same samples.
 //!
-//! Units are in the field names: `_s` seconds, `_v` volts, `_nm` N·m, `_percent` %, `_hz` Hz,
-//! `_rad_s2` rad/s²; a strain is dimensionless (1, not µε). A figure that does not exist (a run
+//! Units are in the field names: `_s` seconds, `_v` volts, `_nm` N·m, `_nm2` N·m², `_m` m,
+//! `_m4` m⁴, `_percent` %, `_hz` Hz, `_rad_s` rad/s, `_rad_s2` rad/s², `_microstrain` µε; a strain is dimensionless (1, not µε). A figure that does not exist (a run
 //! that ends unsettled, a residual window the run does not reach) is `null`.
 
 use crate::sim::Trace;
@@ -52,9 +53,14 @@ impl Results {
                 ("_s", "s"),
                 ("_v", "V"),
                 ("_nm", "N·m"),
+                ("_nm2", "N·m²"),
+                ("_m", "m"),
+                ("_m4", "m⁴"),
                 ("_percent", "%"),
                 ("_hz", "Hz"),
+                ("_rad_s", "rad/s"),
                 ("_rad_s2", "rad/s²"),
+                ("_microstrain", "µε"),
                 ("strain", "1 (dimensionless; the report prints µε = 1e-6)"),
             ],
             ..Results::default()

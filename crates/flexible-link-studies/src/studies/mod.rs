@@ -1,8 +1,15 @@
 //! The paper's six studies, a seventh comparing controllers and an eighth testing readings of
 //! the paper's P-control result, each through the packed FMUs (mode shapes excepted: the FMU
 //! does not expose them, so study 1 takes them from the `flexible-link-piezo` library). One file per
-//! study; this module holds what several share (the parameter sets' order, the drivers, the
-//! report context) and runs them in order.
+//! study (a folder for the two larger ones); this module holds what several share (the parameter
+//! sets' order, the drivers) and runs them in order.
+//!
+//! Each study is two functions: `run`, which simulates and returns its typed results (the
+//! figures serialised into `results.json`, the histories its CSV files and plots need kept
+//! beside them but not serialised), and `write`, which formats those results alone into the
+//! [`Report`] (Markdown, the summary's tables, CSV files, plots). A later study takes what it
+//! needs from an earlier one's results (the parameter sets of study 1, profile B's durations
+//! of study 3).
 //!
 //! Every number in the tables and the prose is computed here or taken from a constant, the
 //! model's parameters or the FMU; the paper's figures appear only where labelled "paper"
