@@ -9,8 +9,8 @@
 //! then each FMU steps from t_k to t_k + H. This is the loop with no sample of delay.
 
 use super::sim::{ParamSet, H};
-use crate::importer::{Fmu, Instance, Value};
-use flexible_link_piezo::model::linear::Controller as LinearController;
+use flexible_link_model::linear::Controller as LinearController;
+use fmi2_importer::{Fmu, Instance, Value};
 use nalgebra::DMatrix;
 
 /// The three packed FMUs of the loop.
@@ -122,11 +122,6 @@ pub struct LoopTrace {
 }
 
 impl LoopTrace {
-    /// Peak |ε| ([`run_metrics::peak`]).
-    pub fn peak(&self) -> f64 {
-        run_metrics::peak(&self.strain)
-    }
-
     /// The largest ε and the most negative one, (max ε, min ε).
     pub fn extremes(&self) -> (f64, f64) {
         self.strain
@@ -323,16 +318,14 @@ impl<'a> System<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::build;
-    use flexible_link_piezo::model::linear::LinearModel;
-    use flexible_link_piezo::model::Parameters;
+    use flexible_link_model::linear::LinearModel;
+    use flexible_link_model::Parameters;
     use nalgebra::DVector;
 
-    /// The FMUs `cargo fmu build` packed.
+    /// The workspace's FMUs, packed once per test process.
     fn packed() -> (Fmu, std::path::PathBuf) {
-        let dir = build::target_dir(&build::workspace_root()).join("fmu");
-        let plant = Fmu::open(&dir.join("FlexibleLinkPiezo.fmu"))
-            .unwrap_or_else(|e| panic!("{e}: run `cargo fmu build` first"));
+        let dir = fmi2_conformance::packed::archive_dir().to_path_buf();
+        let plant = Fmu::open(&dir.join("FlexibleLinkPiezo.fmu")).unwrap_or_else(|e| panic!("{e}"));
         (plant, dir)
     }
 
@@ -455,11 +448,15 @@ mod tests {
             worst = worst.max((eps - tr.strain[i]).abs());
             x = &dm.phi * &x + dm.gamma.column(0) * a + dm.gamma.column(1) * e;
         }
-        assert!(tr.peak() > 1e-6, "{}", tr.peak());
         assert!(
-            worst < 1e-4 * tr.peak(),
+            run_metrics::peak(&tr.strain) > 1e-6,
+            "{}",
+            run_metrics::peak(&tr.strain)
+        );
+        assert!(
+            worst < 1e-4 * run_metrics::peak(&tr.strain),
             "largest difference {worst} against a peak {}",
-            tr.peak()
+            run_metrics::peak(&tr.strain)
         );
     }
 }

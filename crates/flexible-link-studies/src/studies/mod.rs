@@ -1,29 +1,35 @@
 //! The paper's six studies, a seventh comparing controllers and an eighth testing readings of
 //! the paper's P-control result, each through the packed FMUs (mode shapes excepted: the FMU
 //! does not expose them, so study 1 takes them from the `flexible-link-piezo` library). One file per
-//! study; this module holds what several share (the parameter sets' order, the drivers, the
-//! report context) and runs them in order.
+//! study (a folder for the two larger ones); this module holds what several share (the parameter
+//! sets' order, the drivers) and runs them in order.
+//!
+//! Each study is two functions: `run`, which simulates and returns its typed results (the
+//! figures serialised into `results.json`, the histories its CSV files and plots need kept
+//! beside them but not serialised), and `write`, which formats those results alone into the
+//! [`Report`] (Markdown, the summary's tables, CSV files, plots). A later study takes what it
+//! needs from an earlier one's results (the parameter sets of study 1, profile B's durations
+//! of study 3).
 //!
 //! Every number in the tables and the prose is computed here or taken from a constant, the
 //! model's parameters or the FMU; the paper's figures appear only where labelled "paper"
 //! (module [`paper`]).
 
-mod campbell;
+pub(crate) mod campbell;
 mod control;
 mod controllers;
-mod free_vibration;
+pub(crate) mod free_vibration;
 mod gains;
 mod laws;
-mod modes;
+pub(crate) mod modes;
 mod moves;
 pub mod paper;
-mod paper_numbers;
+pub(crate) mod paper_numbers;
 
-use super::output::{transpose, write_csv, Table};
-use super::plot::{self, Panel};
+use super::report::Report;
 use super::results::Results;
 use super::system::System;
-use crate::importer::Fmu;
+use fmi2_importer::Fmu;
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
@@ -66,34 +72,6 @@ const DRIVERS: [Driver; 2] = [
     },
 ];
 
-/// What the studies write into: the FMU they run, the output directory, the report and the
-/// terminal summary.
-struct Ctx<'a> {
-    fmu: &'a Fmu,
-    out: &'a Path,
-    report: String,
-    summary: String,
-    /// What `results.json` gets.
-    results: Results,
-}
-
-impl Ctx<'_> {
-    fn csv(&self, name: &str, header: &[&str], columns: &[&[f64]]) -> Result<(), String> {
-        write_csv(&self.out.join(name), header, &transpose(columns))
-    }
-
-    fn plot(&self, name: &str, panels: &[Panel], w: u32, h: u32) -> Result<(), String> {
-        plot::draw(&self.out.join(name), panels, w, h)
-    }
-
-    /// A table into both the report and the terminal summary.
-    fn table(&mut self, title: &str, t: &Table) {
-        let md = t.markdown();
-        let _ = writeln!(self.report, "{md}");
-        let _ = write!(self.summary, "\n{title}\n{md}");
-    }
-}
-
 /// A strain in µε.
 fn us(strain: f64) -> f64 {
     strain * 1e6
@@ -115,16 +93,11 @@ fn xy(t: &[f64], y: &[f64], scale: f64, t_max: f64) -> Vec<(f64, f64)> {
 
 /// Runs studies 1–8 and writes `out/report.md`; returns the terminal summary.
 pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Result<String, String> {
-    let mut cx = Ctx {
-        fmu,
-        out,
-        report: String::new(),
-        summary: String::new(),
-        results: Results::new(),
-    };
-    cx.results.profiles = moves::profile_samples()?;
+    let mut report = Report::new();
+    let mut results = Results::new();
+    results.profiles = moves::profile_samples()?;
     let _ = write!(
-        cx.report,
+        report,
         "# FlexibleLinkPiezo: the paper's studies through the FMU\n\n\
          Written by `cargo fmu demo`. Every simulated number below comes from the packed \
          `{}` (GUID `{}`), unzipped and loaded as an FMI 2.0 Co-Simulation master loads it: \
@@ -141,33 +114,51 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
     );
 
     progress("study 1: natural frequencies and calibration", started);
-    let sets = modes::study(&mut cx)?;
+    let study1 = modes::run(fmu)?;
+    modes::write(&study1, &mut report);
+    let sets = study1.sets.clone();
+    results.study1 = Some(study1);
     let primary = &sets[CALIBRATED];
     progress("study 2: free vibration and FFT", started);
-    free_vibration::study(&mut cx, &sets)?;
+    let study2 = free_vibration::run(fmu, &sets)?;
+    free_vibration::write(&study2, &mut report);
+    results.study2 = Some(study2);
     progress("study 3: the 90° move (profile B by bisection)", started);
-    let fast = moves::study(&mut cx, &sets)?;
+    let study3 = moves::run(fmu, &sets)?;
+    moves::write(&study3, &sets, &mut report);
+    let fast = moves::fast_durations(&study3);
+    results.study3 = Some(study3);
     // Studies 4, 5, 7 and 8 close their loops through the controller and motion FMUs.
     let beside = fmu_path.parent().unwrap_or(Path::new("."));
     let system = System::open(fmu, beside);
     if let Ok(system) = &system {
         progress("study 4: P control", started);
-        control::study(&mut cx, system, &sets, &fast, started)?;
+        let study4 = control::run(system, &sets, &fast, started)?;
+        control::write(&study4, &sets, &fast, &mut report);
+        results.study4 = Some(study4);
         progress("study 5: gain study", started);
-        gains::study(&mut cx, system, primary, fast[CALIBRATED], started)?;
+        let study5 = gains::run(system, primary, fast[CALIBRATED], started)?;
+        gains::write(&study5, &mut report);
+        results.study5 = Some(study5);
     }
     progress("study 6: Campbell diagram", started);
-    campbell::study(&mut cx, primary, fast[CALIBRATED])?;
+    let study6 = campbell::run(fmu, primary, fast[CALIBRATED])?;
+    campbell::write(&study6, &mut report);
+    results.study6 = Some(study6);
     match &system {
         Ok(system) => {
             progress("study 7: controllers through the three FMUs", started);
-            controllers::study(&mut cx, system, &sets, started)?;
+            let study7 = controllers::run(system, &sets, started)?;
+            controllers::write(&study7, &sets, &mut report);
+            results.study7 = Some(study7);
             progress("study 8: the paper's P-control cut", started);
-            paper_numbers::study(&mut cx, system, &sets, &fast)?;
+            let study8 = paper_numbers::run(system, &sets, &fast)?;
+            paper_numbers::write(&study8, &mut report);
+            results.study8 = Some(study8);
         }
         Err(e) => {
             let _ = write!(
-                cx.report,
+                report,
                 "## 4.–8. Control\n\nStudies 4, 5, 7 and 8 not run: the controller and motion \
                  FMUs are not beside the plant's ({e}); `cargo fmu build` packs all three.\n\n"
             );
@@ -175,13 +166,11 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
     }
 
     let _ = write!(
-        cx.report,
+        report,
         "---\nThe whole demo took {:.1} s. Re-running `cargo fmu demo` replaces this directory.\n",
         started.elapsed().as_secs_f64()
     );
-    cx.results.write(out)?;
-    let path = out.join("report.md");
-    std::fs::write(&path, &cx.report)
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    Ok(cx.summary)
+    results.write(out)?;
+    report.save(out)?;
+    Ok(report.summary().to_string())
 }

@@ -5,8 +5,8 @@
 use std::path::{Path, PathBuf};
 
 use clap::{value_parser, Arg, ArgAction, ArgMatches, Command};
-use flexible_link_piezo::model::linear::{DiscreteModel, LinearModel, INPUT_NAMES, OUTPUT_NAMES};
-use flexible_link_piezo::model::{Parameters, Preset};
+use flexible_link_model::linear::{DiscreteModel, LinearModel, INPUT_NAMES, OUTPUT_NAMES};
+use flexible_link_model::{Parameters, Preset};
 use nalgebra::DMatrix;
 use serde_json::json;
 

@@ -1,12 +1,19 @@
 //! `results.json`: the figures of the report, named and with their units, one typed struct per
-//! study, and the traces the figures are computed from (raw little-endian f64 files under
+//! study (studies 3, 4, 5 and 7 here, beside the runs' figures they share; studies 1, 2, 6 and 8
+//! in their own modules), and the traces the figures are computed from (raw little-endian f64 files under
 //! `traces/`), so that another implementation of the metrics (`flexlink_piezo.metrics`, in
 //! tests/python/test_demo_results.py) can recompute every figure from the same samples.
 //!
-//! Units are in the field names: `_s` seconds, `_v` volts, `_nm` N·m, `_percent` %, `_hz` Hz,
-//! `_rad_s2` rad/s²; a strain is dimensionless (1, not µε). A figure that does not exist (a run
+//! Units are in the field names: `_s` seconds, `_v` volts, `_nm` N·m, `_nm2` N·m², `_m` m,
+//! `_m4` m⁴, `_percent` %, `_hz` Hz, `_rad_s` rad/s, `_rad_s2` rad/s², `_microstrain` µε; a strain is dimensionless (1, not µε). A figure that does not exist (a run
 //! that ends unsettled, a residual window the run does not reach) is `null`.
 
+use crate::sim::Trace;
+pub use crate::studies::campbell::CampbellResults;
+pub use crate::studies::free_vibration::FreeVibrationResults;
+pub use crate::studies::modes::ModesResults;
+pub use crate::studies::paper_numbers::PaperNumbersResults;
+use crate::system::LoopTrace;
 use serde::Serialize;
 use std::path::Path;
 
@@ -19,14 +26,22 @@ pub struct Results {
     pub units: Vec<(&'static str, &'static str)>,
     /// Samples of the motion crate's profiles, for the Python mirror's test.
     pub profiles: Vec<ProfileSamples>,
+    /// Study 1, the natural frequencies, the calibration and the mode shapes.
+    pub study1: Option<ModesResults>,
+    /// Study 2, the free vibration and its spectrum.
+    pub study2: Option<FreeVibrationResults>,
     /// Study 3, the 90° move.
     pub study3: Option<MovesResults>,
     /// Study 4, P control.
     pub study4: Option<ControlResults>,
     /// Study 5, the gain study.
     pub study5: Option<GainResults>,
+    /// Study 6, the Campbell diagram.
+    pub study6: Option<CampbellResults>,
     /// Study 7, the controllers through the three FMUs.
     pub study7: Option<ControllerResults>,
+    /// Study 8, the paper's P-control cut under four readings.
+    pub study8: Option<PaperNumbersResults>,
 }
 
 impl Results {
@@ -38,17 +53,51 @@ impl Results {
                 ("_s", "s"),
                 ("_v", "V"),
                 ("_nm", "N·m"),
+                ("_nm2", "N·m²"),
+                ("_m", "m"),
+                ("_m4", "m⁴"),
                 ("_percent", "%"),
                 ("_hz", "Hz"),
+                ("_rad_s", "rad/s"),
                 ("_rad_s2", "rad/s²"),
+                ("_microstrain", "µε"),
                 ("strain", "1 (dimensionless; the report prints µε = 1e-6)"),
             ],
             ..Results::default()
         }
     }
 
-    /// Writes `out/results.json`.
+    /// Every run with a trace, study by study.
+    fn runs(&self) -> Vec<&RunFigures> {
+        let mut runs = Vec::new();
+        if let Some(s) = &self.study3 {
+            runs.extend(s.rows.iter().flat_map(|r| [&r.model1, &r.model2]));
+        }
+        if let Some(s) = &self.study4 {
+            runs.extend(s.rows.iter().map(|r| &r.run));
+        }
+        if let Some(s) = &self.study5 {
+            runs.extend(s.runs.iter().map(|r| &r.2));
+        }
+        if let Some(s) = &self.study7 {
+            runs.extend(s.rows.iter().map(|r| &r.run));
+            runs.extend(s.authority.iter().map(|r| &r.run));
+            runs.extend(s.authority_open.iter().map(|r| &r.1));
+        }
+        runs
+    }
+
+    /// Writes `out/results.json` and the runs' trace files under `out/traces/`.
     pub fn write(&self, out: &Path) -> Result<(), String> {
+        let dir = out.join("traces");
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        for run in self.runs() {
+            write_f64(&out.join(&run.trace.strain), &run.strain)?;
+            if let (Some(name), Some(v)) = (&run.trace.voltage, &run.voltage) {
+                write_f64(&out.join(name), v)?;
+            }
+        }
         let path = out.join("results.json");
         let text = serde_json::to_string_pretty(self)
             .map_err(|e| format!("Results::write: cannot serialise the results: {e}"))?;
@@ -92,6 +141,12 @@ pub struct RunFigures {
     pub max_voltage_v: Option<f64>,
     /// Time at the driver's limit [s].
     pub saturation_time_s: Option<f64>,
+    /// ε_k, for the trace file (written by [`Results::write`], not into the JSON).
+    #[serde(skip)]
+    strain: Vec<f64>,
+    /// E_k, for the trace file.
+    #[serde(skip)]
+    voltage: Option<Vec<f64>>,
 }
 
 /// What a study hands [`RunFigures::record`]: a trace at t_k = k·h and how to measure it.
@@ -122,8 +177,9 @@ fn write_f64(path: &Path, x: &[f64]) -> Result<(), String> {
 }
 
 impl RunFigures {
-    /// Computes the figures of `run` with `run_metrics` and writes its trace to `out/traces/`.
-    pub fn record(out: &Path, run: RunInput) -> Result<RunFigures, String> {
+    /// Computes the figures of `run` with `run_metrics` and keeps its samples for the trace
+    /// files [`Results::write`] writes under `traces/`.
+    pub fn record(run: RunInput) -> Result<RunFigures, String> {
         let n = run.strain.len();
         if run.t.len() != n || run.voltage.is_some_and(|v| v.len() != n) {
             return Err(format!(
@@ -144,19 +200,10 @@ impl RunFigures {
                 run.name, run.step
             ));
         }
-        let dir = out.join("traces");
-        std::fs::create_dir_all(&dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         let strain = format!("traces/{}.strain.f64", run.name);
-        write_f64(&out.join(&strain), run.strain)?;
-        let voltage = match run.voltage {
-            Some(v) => {
-                let name = format!("traces/{}.voltage.f64", run.name);
-                write_f64(&out.join(&name), v)?;
-                Some(name)
-            }
-            None => None,
-        };
+        let voltage = run
+            .voltage
+            .map(|_| format!("traces/{}.voltage.f64", run.name));
         Ok(RunFigures {
             trace: TraceFiles {
                 step_s: run.step,
@@ -180,6 +227,8 @@ impl RunFigures {
                 .voltage
                 .zip(run.limit)
                 .map(|(v, lim)| run_metrics::saturation_time(v, run.step, lim)),
+            strain: run.strain.to_vec(),
+            voltage: run.voltage.map(<[f64]>::to_vec),
         })
     }
 }
@@ -214,6 +263,8 @@ pub struct ProfileSamples {
 pub struct MovesResults {
     /// Profile B's duration with Table I and the calibrated set [s].
     pub profile_b_duration_s: Vec<(String, f64)>,
+    /// How many runs the search for each set's profile B took.
+    pub profile_b_runs: Vec<(String, usize)>,
     /// One row per (profile, set).
     pub rows: Vec<MoveRow>,
 }
@@ -233,6 +284,9 @@ pub struct MoveRow {
     pub model1: RunFigures,
     /// Model II's run.
     pub model2: RunFigures,
+    /// Both models' histories (the CSV's and the plot's; not in results.json).
+    #[serde(skip)]
+    pub traces: Vec<Trace>,
 }
 
 /// Study 4's figures.
@@ -259,6 +313,9 @@ pub struct ControlRow {
     pub peak_request_v: f64,
     /// The run.
     pub run: RunFigures,
+    /// The calibrated set's loop histories, for the CSV files and plots (not in results.json).
+    #[serde(skip)]
+    pub trace: Option<LoopTrace>,
 }
 
 /// Study 5's figures.
@@ -284,6 +341,9 @@ pub struct ControllerResults {
     pub rows: Vec<ControllerRow>,
     /// The authority sweep.
     pub authority: Vec<AuthorityRow>,
+    /// Per set, the sweep's open-loop run on the bang-bang move, whose peak the cuts are
+    /// against.
+    pub authority_open: Vec<(String, RunFigures)>,
 }
 
 /// A row of study 7's table.
@@ -303,6 +363,16 @@ pub struct ControllerRow {
     pub radius_delay1: f64,
     /// The run.
     pub run: RunFigures,
+    /// The parameter set's file-name key (not in results.json).
+    #[serde(skip)]
+    pub set_key: String,
+    /// The law's file-name key (not in results.json).
+    #[serde(skip)]
+    pub law_key: String,
+    /// The loop's histories on the bang-bang move, for the CSV files and the plot (not in
+    /// results.json).
+    #[serde(skip)]
+    pub trace: Option<LoopTrace>,
 }
 
 /// A row of study 7's authority sweep.

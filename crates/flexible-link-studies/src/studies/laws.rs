@@ -2,11 +2,11 @@
 //! loop's eigenvalues from the plant's exact discrete model (`model::linear`) with the
 //! controller FMU's identified filter.
 
-use crate::demo::sim::{ParamSet, H};
-use crate::demo::system::System;
-use crate::importer::Value;
-use flexible_link_piezo::model::linear::{closed_loop_modes, Controller, LinearModel};
-use flexible_link_piezo::model::Parameters;
+use crate::sim::{ParamSet, H};
+use crate::system::System;
+use flexible_link_model::linear::{closed_loop_modes, Controller, LinearModel};
+use flexible_link_model::Parameters;
+use fmi2_importer::Value;
 use std::f64::consts::PI;
 
 /// PPF filter damping ζf (the tuning rule: see [`TUNING_RULE`]).
@@ -146,7 +146,7 @@ pub fn loop_modes_of(
     let modes =
         |delay| closed_loop_modes(&dm.phi, &gamma, &c, &k, delay).map_err(|e| e.to_string());
     let m0 = modes(0)?;
-    let radius = |m: &[flexible_link_piezo::model::linear::ClosedLoopMode]| {
+    let radius = |m: &[flexible_link_model::linear::ClosedLoopMode]| {
         m.iter().fold(0.0f64, |r, m| r.max(m.z.norm()))
     };
     let zeta1 = m0
