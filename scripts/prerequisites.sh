@@ -1,12 +1,14 @@
 # Checks for what building and testing the FMU needs, installs the missing Debian packages when
 # run as root, and otherwise says precisely what is missing.
 #
-#   source scripts/prerequisites.sh; require_prerequisites [python] [valgrind]
-#   bash scripts/prerequisites.sh --dry-run [python] [valgrind]
+#   source scripts/prerequisites.sh; require_prerequisites [python] [wheel] [valgrind]
+#   bash scripts/prerequisites.sh --dry-run [python] [wheel] [valgrind]
 #
 # Always: cargo, a C compiler, libclang (bindgen, through fmi-sys) and DejaVu Sans (the demo's
 # plots and the fmu crate's plot test). `python`: python3 with venv and ensurepip (the fmpy
-# tests). `valgrind`: the leak checks of scripts/memcheck.sh.
+# tests, and the fresh venv the wheel's test installs it into). `wheel`: the same python3, for
+# scripts/wheel.sh's build venv (pip then fetches the pinned build backend from PyPI, or takes
+# it from pip's cache). `valgrind`: the leak checks of scripts/memcheck.sh.
 #
 # Each check prints one line, `NAME: found WHERE` or `NAME: missing, would install PACKAGE`
 # (`--dry-run` prints them and changes nothing; require_prerequisites prints them before it
@@ -100,7 +102,7 @@ check_prerequisites() {
     local want_python=0 want_valgrind=0 a where
     for a in "$@"; do
         case $a in
-            python) want_python=1 ;;
+            python | wheel) want_python=1 ;;
             valgrind) want_valgrind=1 ;;
             --dry-run) ;;
             *) say "unknown prerequisite group: $a"; return 2 ;;
@@ -170,7 +172,7 @@ if [[ ${BASH_SOURCE[0]} == "$0" ]]; then
             check_prerequisites "$@"
             ;;
         *)
-            echo "usage: bash scripts/prerequisites.sh --dry-run [python] [valgrind]" >&2
+            echo "usage: bash scripts/prerequisites.sh --dry-run [python] [wheel] [valgrind]" >&2
             exit 2
             ;;
     esac

@@ -6,8 +6,9 @@
 # It checks for what it needs and says precisely what is missing (scripts/prerequisites.sh; as
 # root on Debian it installs the system packages itself), makes .venv with
 # tests/python/requirements.txt when that is absent or out of date, installs fmi-sim, runs
-# `cargo test --workspace --release`, packs the FMUs with `cargo fmu build`, runs the reduced
-# leak and memory checks, and runs pytest on tests/python. The last lines it prints are pytest's summary;
+# `cargo test --workspace --release`, packs the FMUs with `cargo fmu build`, builds the
+# flexlink_piezo wheel (scripts/wheel.sh) and installs it into .venv, runs the reduced leak and
+# memory checks, and runs pytest on tests/python. The last lines it prints are pytest's summary;
 # any failure, and a pytest run that collected no test (exit code 5), makes it exit non-zero.
 set -euo pipefail
 
@@ -15,6 +16,10 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 ROOT=$(pwd)
 VENV="$ROOT/.venv"
 REQUIREMENTS="$ROOT/tests/python/requirements.txt"
+# The pinned wheels, fetched once: .venv is installed from them, and so is the fresh venv that
+# tests/python/test_wheel.py installs the flexlink_piezo wheel into (pip's own cache keeps no
+# copy of a registry whose responses say not to), so that test downloads nothing.
+WHEELHOUSE="$VENV/wheelhouse"
 
 source scripts/prerequisites.sh
 require_prerequisites python valgrind
@@ -26,12 +31,16 @@ if [[ ! -x "$VENV/bin/python" ]]; then
     say "creating $VENV"
     python3 -m venv "$VENV"
 fi
-if [[ ! -f "$stamp" || "$(cat "$stamp")" != "$want" ]]; then
-    say "installing tests/python/requirements.txt into .venv"
-    "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r "$REQUIREMENTS"
+if [[ ! -f "$stamp" || "$(cat "$stamp")" != "$want" || ! -d "$WHEELHOUSE" ]]; then
+    say "fetching the wheels of tests/python/requirements.txt into .venv/wheelhouse"
+    rm -rf "$WHEELHOUSE"
+    "$VENV/bin/python" -m pip wheel --quiet --disable-pip-version-check -w "$WHEELHOUSE" \
+        -r "$REQUIREMENTS"
+    say "installing them into .venv"
+    "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --no-index \
+        --find-links "$WHEELHOUSE" -r "$REQUIREMENTS"
     echo "$want" >"$stamp"
 fi
-"$VENV/bin/python" -m pip install --quiet --disable-pip-version-check ./python
 
 # ---- fmi-sim, the second FMI master of tests/python/test_other_masters.py --------------------
 # Pinned; cargo skips the install when this version is there. Built unoptimised (--debug): it
@@ -50,6 +59,15 @@ cargo test --workspace --release
 
 say "cargo fmu build"
 cargo fmu build
+
+# The package as its users get it: the wheel with the FMUs just packed, installed into .venv
+# (its dependencies are there already), and the fresh-venv test of tests/python/test_wheel.py
+# required rather than skipped.
+say "scripts/wheel.sh"
+WHEEL_PYTHON="$VENV/bin/python" bash scripts/wheel.sh
+"$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps --force-reinstall \
+    "${CARGO_TARGET_DIR:-target}"/wheels/flexlink_piezo-*.whl
+export FLEXIBLE_LINK_PIEZO_REQUIRE_WHEEL=1 FLEXIBLE_LINK_PIEZO_WHEELHOUSE="$WHEELHOUSE"
 
 # Leak checks under valgrind of every FMU and RSS over a 1-hour simulated run, reduced (800
 # instance cycles per FMU instead of the full run's 10 000: bash scripts/memcheck.sh).

@@ -5,6 +5,9 @@
   controller), with the archive's bindings and overrides by "component.variable".
 * `metrics`: peak strain, 2 % settling, residual RMS, voltage and saturation of a run.
 * `sweep`: a grid of points on a dask.distributed cluster, results as a DataFrame (and Parquet).
+
+The installed package carries its FMUs and SSP systems (`flexlink_piezo.bundle`, which says in
+which order a default file is looked up; `python -m flexlink_piezo info` lists them).
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ import os
 
 import pandas as pd
 
+from .bundle import bundled_files, version
 from .control import PController
 from .metrics import METRICS, metrics
 from .moves import BangBangMove, CycloidalMove, TrapezoidalMove, make_move
@@ -21,6 +25,9 @@ from .protocols import Controller, Move
 from .scenario import SCENARIO_KEYS, Scenario
 from .sweep import grid_points, run_points, sweep, sweep_serial
 from .system import ControllerUnit, MotionUnit, default_ssp, read_system, run_system
+
+#: The package's version: the workspace's (root Cargo.toml), stamped into the wheel.
+__version__ = version()
 
 __all__ = [
     "BangBangMove",
@@ -38,6 +45,8 @@ __all__ = [
     "Scenario",
     "SimulationError",
     "TrapezoidalMove",
+    "__version__",
+    "bundled_files",
     "default_fmu",
     "default_ssp",
     "grid_points",

@@ -1,4 +1,5 @@
-"""`python -m flexlink_piezo sweep …`: a sweep from the command line, its Parquet table and a plot.
+"""`python -m flexlink_piezo sweep …`: a sweep from the command line, its Parquet table and a plot;
+`python -m flexlink_piezo info`: the package's version and the FMUs it bundles.
 
     python -m flexlink_piezo sweep --param piezo_constant=1e-3:5e-3:9 --param Kp=0:3000:31 \\
         --out sweep.parquet [--scheduler tcp://host:8786] [--metric peak_abs_strain]
@@ -46,6 +47,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m flexlink_piezo", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
+    sub.add_parser("info", help="the package's version, its bundled FMUs (GUIDs, FMI versions) "
+                                "and where they are")
     s = sub.add_parser("sweep", help="run a grid of experiments and plot one metric")
     s.add_argument("--param", action="append", type=parse_param, required=True,
                    metavar="NAME=START:STOP:COUNT",
@@ -56,8 +59,9 @@ def build_parser() -> argparse.ArgumentParser:
                                         "one worker process per core)")
     s.add_argument("--metric", default="peak_abs_strain", choices=METRICS,
                    help="the metric to plot (every metric is in the table)")
-    s.add_argument("--fmu", type=Path, help="the plant FMU (default target/fmu/FlexibleLinkPiezo.fmu "
-                                            "or $FLEXIBLE_LINK_PIEZO_FMU)")
+    s.add_argument("--fmu", type=Path, help="the plant FMU (default $FLEXIBLE_LINK_PIEZO_FMU, else "
+                                            "the package's bundled one, else "
+                                            "target/fmu/FlexibleLinkPiezo.fmu)")
     s.add_argument("--ship-fmu", action="store_true",
                    help="upload the FMU to every worker instead of reading it at the same path")
     defaults = Scenario()
@@ -77,6 +81,11 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Runs the command line; returns the exit status."""
     args = build_parser().parse_args(argv)
+    if args.command == "info":
+        from .info import report
+
+        print(report())
+        return 0
     from .plot import plot_sweep
     from .sweep import sweep
 

@@ -33,10 +33,8 @@ from fmpy.fmi2 import (
 from fmpy.logging import addLoggerProxy
 from fmpy.model_description import ModelDescription, ScalarVariable
 
+from .bundle import FMU_VARIABLE, PLANT_FMU, locate, missing_file_message
 from .protocols import Controller, Move
-
-#: The packed plant, relative to the repository root (what `cargo fmu build` writes).
-DEFAULT_FMU = Path("target") / "fmu" / "FlexibleLinkPiezo.fmu"
 #: The columns of a run's DataFrame, in order.
 COLUMNS = [
     "time",
@@ -55,17 +53,18 @@ class SimulationError(RuntimeError):
 
 
 def default_fmu() -> Path:
-    """$FLEXIBLE_LINK_PIEZO_FMU, else target/fmu/FlexibleLinkPiezo.fmu under the working directory."""
-    return Path(os.environ.get("FLEXIBLE_LINK_PIEZO_FMU", DEFAULT_FMU))
+    """$FLEXIBLE_LINK_PIEZO_FMU, else the FlexibleLinkPiezo.fmu bundled in the package, else
+    target/fmu/FlexibleLinkPiezo.fmu under the working directory (`flexlink_piezo.bundle`)."""
+    return locate(PLANT_FMU, FMU_VARIABLE)[0]
 
 
 class Plant:
     """An unpacked FlexibleLinkPiezo.fmu: its description, value references and start types."""
 
     def __init__(self, fmu: str | os.PathLike[str] | None = None) -> None:
-        path = Path(fmu) if fmu is not None else default_fmu()
+        path, origin = (Path(fmu), None) if fmu is not None else locate(PLANT_FMU, FMU_VARIABLE)
         if not path.is_file():
-            raise FileNotFoundError(f"no FMU at {path} (build it with `cargo fmu build`)")
+            raise FileNotFoundError(missing_file_message(path, origin))
         self.path = path.resolve()
         self.md = fmpy.read_model_description(str(self.path))
         if self.md.coSimulation is None:

@@ -1,8 +1,10 @@
 """A grid of experiments, serially or on a dask.distributed cluster.
 
-Each task is a chunk of consecutive points. A worker process unpacks the FMU once (cached by the
-file's SHA-256, which the client sends along so a worker never runs a different FMU than asked)
-and runs its chunks on one instance per worker thread, with fmi2Reset between runs. A point that
+Each task is a chunk of consecutive points. A worker process unpacks the FMU once — the one
+bundled in its own installed package when the client uses its bundled default, else the file at
+the client's path or shipped to it — cached by the file's SHA-256, which the client sends along
+so a worker never runs a different FMU than asked (a worker with another flexlink_piezo version
+refuses, naming both), and runs its chunks on one instance per worker thread, with fmi2Reset between runs. A point that
 fails — a value the FMU refuses, a diverging run — becomes a row with its message in `error`;
 the others go on.
 """
@@ -23,7 +25,8 @@ import pandas as pd
 from .metrics import METRICS, metrics as run_metrics
 import fmpy
 
-from .plant import Plant, PlantInstance, SimulationError, check_parameter, default_fmu, file_digest
+from .bundle import FMU_VARIABLE, PLANT_FMU, bundled, locate, missing_file_message, version
+from .plant import Plant, PlantInstance, SimulationError, check_parameter, file_digest
 from .scenario import SCENARIO_KEYS, Scenario
 
 if TYPE_CHECKING:
@@ -134,26 +137,50 @@ def run_points(plant: Plant, points: list[dict[str, Any]], scenario: Scenario,
     return rows, inst
 
 
-def _worker_plant(path: str, digest: str, shipped: bool) -> Plant:
+#: How a task names the FMU to its worker: ("path", the client's absolute path, which the worker
+#: must see too), ("shipped", the file name `Client.upload_file` put in the worker's local
+#: directory) or ("bundled", the file name in the worker's own installed package).
+Source: TypeAlias = tuple[str, str]
+
+
+def _source_path(source: Source) -> str:
+    kind, where = source
+    if kind == "shipped":
+        from distributed import get_worker
+
+        return os.path.join(get_worker().local_directory, where)
+    if kind == "bundled":
+        path = bundled(where)
+        if path is None:
+            raise RuntimeError(
+                f"flexlink_piezo {version()} on this worker bundles no {where} (it runs from "
+                f"a checkout's sources): install the client's flexlink_piezo wheel on every "
+                f"worker, or ship the FMU"
+            )
+        return str(path)
+    return where
+
+
+def _worker_plant(source: Source, digest: str, client_version: str) -> Plant:
     plant = _PLANTS.get(digest)
     if plant is None:
-        if shipped:
-            from distributed import get_worker
-
-            path = os.path.join(get_worker().local_directory, os.path.basename(path))
+        path = _source_path(source)
         found = file_digest(path)
         if found != digest:
+            where = (f"bundled with flexlink_piezo {version()} at {path}"
+                     if source[0] == "bundled" else f"at {path}")
             raise RuntimeError(
-                f"the FMU at {path} on this worker is not the client's (SHA-256 {found[:12]}…, "
-                f"expected {digest[:12]}…): make the same file visible, or ship it"
+                f"the FMU {where} on this worker is not the client's (SHA-256 {found[:12]}…, "
+                f"expected {digest[:12]}… from flexlink_piezo {client_version}): install the "
+                f"same flexlink_piezo on every worker, make the same file visible, or ship it"
             )
         plant = _PLANTS[digest] = Plant(path)
     return plant
 
 
-def _run_chunk(path, digest, shipped, points, scenario, wanted):
+def _run_chunk(source, digest, client_version, points, scenario, wanted):
     """The task: a chunk of points on this worker's unpacked FMU and its instance."""
-    plant = _worker_plant(path, digest, shipped)
+    plant = _worker_plant(source, digest, client_version)
     instances = _LOCAL.__dict__.setdefault("instances", {})
     inst = instances.pop(digest, None) or plant.instance(f"sweep_{threading.get_ident()}")
     rows, instances[digest] = run_points(plant, points, scenario, wanted, inst=inst)
@@ -180,8 +207,11 @@ def sweep(
 
     `client`: a `distributed.Client`, a scheduler address ("tcp://host:8786"), or None for a
     `LocalCluster` of one single-threaded worker process per core, closed at the end.
-    `fmu`: the plant FMU's path (default `default_fmu()`); every worker must see it at the same
-    path, unless `ship_fmu` uploads it to each worker (`Client.upload_file`). A point's keys are
+    `fmu`: the plant FMU's path (default `default_fmu()`). Every worker must see a given (or
+    $FLEXIBLE_LINK_PIEZO_FMU's, or a checkout's) file at the same path, unless `ship_fmu`
+    uploads it to each worker (`Client.upload_file`); the default bundled FMU each worker
+    takes from its own installed flexlink_piezo. Either way a worker whose file's SHA-256
+    differs from the client's refuses the task, naming both versions. A point's keys are
     FMU parameter names or `SCENARIO_KEYS`; the rest of each run comes from `scenario`.
     `out`: a Parquet file to write the results to. `progress`: a tqdm bar on stderr.
     """
@@ -193,11 +223,17 @@ def sweep(
         raise ValueError(f"unknown metrics {unknown}: choose from {METRICS}")
     scenario = scenario or Scenario()
     points = grid_points(grid)
-    path = Path(fmu) if fmu is not None else default_fmu()
+    path, origin = (Path(fmu), None) if fmu is not None else locate(PLANT_FMU, FMU_VARIABLE)
     if not path.is_file():
-        raise FileNotFoundError(f"no FMU at {path} (build it with `cargo fmu build`)")
+        raise FileNotFoundError(missing_file_message(path, origin))
     _check_names(points, fmpy.read_model_description(str(path)))  # before any worker starts
     digest = file_digest(path)
+    if ship_fmu:
+        source = ("shipped", path.name)
+    elif origin == "bundled":
+        source = ("bundled", path.name)
+    else:
+        source = ("path", str(path.resolve()))
     records = points.to_dict("records")
 
     cluster = None
@@ -214,8 +250,8 @@ def sweep(
         size = chunk_size or max(1, math.ceil(len(records) / (workers * CHUNKS_PER_WORKER)))
         chunks = _chunks(records, size)
         futures = [
-            client.submit(_run_chunk, str(path.resolve()), digest, ship_fmu, chunk, scenario,
-                          wanted, pure=False)
+            client.submit(_run_chunk, source, digest, version(), chunk, scenario, wanted,
+                          pure=False)
             for chunk in chunks
         ]
         index = {f.key: i for i, f in enumerate(futures)}

@@ -27,10 +27,8 @@ import pandas as pd
 from fmpy.fmi2 import FMU2Slave
 from lxml import etree
 
+from .bundle import SSP_VARIABLE, SYSTEM_SSP, locate, missing_file_message
 from .plant import Plant, check_parameter, set_value
-
-#: The system archive, relative to the repository root (what `cargo fmu build` writes).
-DEFAULT_SSP = Path("target") / "fmu" / "FlexibleLinkSystem.ssp"
 #: The component names of the archive's SystemStructure.ssd.
 COMPONENTS = ("motion", "plant", "controller")
 
@@ -42,9 +40,9 @@ _SSV_TYPES = {"Real": float, "Integer": int, "Boolean": lambda text: text == "tr
 
 
 def default_ssp() -> Path:
-    """$FLEXIBLE_LINK_SYSTEM_SSP, else target/fmu/FlexibleLinkSystem.ssp under the working
-    directory."""
-    return Path(os.environ.get("FLEXIBLE_LINK_SYSTEM_SSP", DEFAULT_SSP))
+    """$FLEXIBLE_LINK_SYSTEM_SSP, else the FlexibleLinkSystem.ssp bundled in the package, else
+    target/fmu/FlexibleLinkSystem.ssp under the working directory (`flexlink_piezo.bundle`)."""
+    return locate(SYSTEM_SSP, SSP_VARIABLE)[0]
 
 
 def read_system(ssp: str | os.PathLike[str]) -> dict[str, Any]:
@@ -206,9 +204,9 @@ def run_system(ssp: str | os.PathLike[str] | None = None,
     archive's DefaultExperiment and fixed step. The `voltage_request` column is the
     controller's output, `actuator_voltage` what the plant's driver applied.
     """
-    ssp = Path(ssp) if ssp is not None else default_ssp()
+    ssp, origin = (Path(ssp), None) if ssp is not None else locate(SYSTEM_SSP, SSP_VARIABLE)
     if not ssp.is_file():
-        raise FileNotFoundError(f"no system at {ssp} (build it with `cargo fmu build`)")
+        raise FileNotFoundError(missing_file_message(ssp, origin))
     system = read_system(ssp)
     overrides = split_parameters(parameters)
     values = {c: {**system["parameters"].get(c, {}), **overrides[c]} for c in COMPONENTS}
