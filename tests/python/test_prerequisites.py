@@ -129,6 +129,9 @@ def test_venv_and_ensurepip(tmp_path):
     broken.chmod(0o755)
     v = verdicts(tmp_path, root, groups=["python"], python=broken)
     assert v["python3-venv"] == "missing, would install python3-venv"
+    # scripts/wheel.sh's group asks for the same (its build venv).
+    v = verdicts(tmp_path, root, groups=["wheel"], python=broken)
+    assert v["python3-venv"] == "missing, would install python3-venv"
 
     real = Path(sys.executable)
     tmp2 = tmp_path / "second"

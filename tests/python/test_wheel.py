@@ -30,9 +30,11 @@ import pytest
 
 from conftest import REPO, _target_dir
 
-# Variables that would make the fresh venv's Python see something a user's does not.
+# Variables that would make the fresh venv's Python see something a user's does not; and
+# PYTHONDONTWRITEBYTECODE, which would make each of its processes compile every module again
+# (the venv is installed without compiling, see `venv`).
 _LEAKS = ("PYTHONPATH", "VIRTUAL_ENV", "PYTHONHOME", "FLEXIBLE_LINK_PIEZO_FMU",
-          "FLEXIBLE_LINK_SYSTEM_SSP")
+          "FLEXIBLE_LINK_SYSTEM_SSP", "PYTHONDONTWRITEBYTECODE")
 
 
 def _sha256(data: bytes) -> str:
@@ -68,12 +70,19 @@ def _clean_env() -> dict[str, str]:
 
 @pytest.fixture(scope="module")
 def venv(wheel_file, tmp_path_factory):
-    """The fresh venv's python, the wheel installed; prints how long making it took."""
+    """The fresh venv's python, the wheel installed; prints how long making it took.
+
+    The venv has no pip of its own (this interpreter's pip installs into it, `--python`: what
+    is installed is the same, and ensurepip's copy of pip costs seconds), and pip does not
+    byte-compile what it installs (`--no-compile`: Python compiles each module when it is
+    first imported; compiling all 50-odd packages ahead took 46 s of the install's 63 s)."""
     root = tmp_path_factory.mktemp("venv")
     started = time.monotonic()
-    subprocess.run([sys.executable, "-m", "venv", str(root)], check=True, env=_clean_env())
+    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(root)], check=True,
+                   env=_clean_env())
     python = root / "bin" / "python"
-    pip = [str(python), "-m", "pip", "install", "--quiet", "--disable-pip-version-check"]
+    pip = [sys.executable, "-m", "pip", "--python", str(python), "install", "--quiet",
+           "--disable-pip-version-check", "--no-compile"]
     wheelhouse = os.environ.get("FLEXIBLE_LINK_PIEZO_WHEELHOUSE")
     if wheelhouse:
         pip += ["--no-index", "--find-links", wheelhouse]
