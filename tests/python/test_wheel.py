@@ -27,6 +27,7 @@ import fmpy
 import numpy as np
 import pandas as pd
 import pytest
+from packaging.requirements import Requirement
 
 from conftest import REPO, _target_dir
 
@@ -130,7 +131,11 @@ def test_the_wheel_s_metadata_tag_and_files(wheel_file):
     assert "Operating System :: POSIX :: Linux" in classifiers
     assert not any(c.startswith("License ::") for c in classifiers)  # the expression says it
     assert meta.get_all("Project-URL") is None  # there are none to give
-    assert len(meta.get_all("Requires-Dist")) == 9
+    # The dependencies are python/pyproject.toml's, no more and no fewer.
+    with open(REPO / "python" / "pyproject.toml", "rb") as f:
+        declared = tomllib.load(f)["project"]["dependencies"]
+    as_set = lambda reqs: {(r.name, r.specifier) for r in map(Requirement, reqs)}  # noqa: E731
+    assert as_set(meta.get_all("Requires-Dist")) == as_set(declared)
     # Exactly what `cargo fmu build` packed, byte for byte (a stale wheel fails here).
     packed = {name: _sha256(p.read_bytes()) for name, p in _packed_files().items()}
     assert {"FlexibleLinkPiezo.fmu", "FlexibleLinkSystem.ssp"} <= packed.keys()
@@ -179,6 +184,14 @@ def test_the_readme_snippets_run_from_an_empty_directory(venv, tmp_path):
     pd.testing.assert_frame_equal(table, pd.read_parquet(serial), check_exact=True)
 
 
+def test_the_package_description_s_snippet_runs(venv, tmp_path):
+    # python/README.md is the package's description on an index: its example, as printed.
+    text = (REPO / "python" / "README.md").read_text()
+    (snippet,) = re.findall(r"```python\n(.*?)```", text, re.S)
+    out = _run(venv, snippet, tmp_path)
+    assert out.count("peak_abs_strain") == 2, out
+
+
 def test_the_command_line_sweeps_the_bundled_fmu(venv, tmp_path):
     out = _run(venv, ["-m", "flexlink_piezo", "sweep", "--param", "Kp=0,600", "--stop-time",
                       "1.0", "--move-duration", "0.5", "--out", "cli.parquet", "--no-progress"],
@@ -220,6 +233,18 @@ def test_defaults_take_the_environment_then_the_bundle_then_the_checkout(monkeyp
     monkeypatch.setenv(variable, str(tmp_path / "given.fmu"))
     assert bundle.locate("X.fmu", variable) == (tmp_path / "given.fmu", "environment")
     assert default_fmu() == tmp_path / "given.fmu"
+
+
+def test_info_from_a_checkout_s_sources_says_nothing_is_bundled(monkeypatch):
+    from flexlink_piezo import bundle, info
+
+    monkeypatch.setattr(bundle, "bundled", lambda name: None)
+    monkeypatch.setattr(info, "bundled_files", lambda: {})
+    monkeypatch.delenv("FLEXIBLE_LINK_PIEZO_FMU", raising=False)
+    monkeypatch.delenv("FLEXIBLE_LINK_SYSTEM_SSP", raising=False)
+    text = info.report()
+    assert "bundled files: none" in text
+    assert "  FlexibleLinkPiezo.fmu: target/fmu/FlexibleLinkPiezo.fmu (checkout" in text
 
 
 def test_a_missing_checkout_default_says_how_to_get_one(monkeypatch, tmp_path):
