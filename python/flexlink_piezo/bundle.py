@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import functools
 import os
 import tomllib
 from importlib import resources
@@ -55,6 +56,13 @@ def _bundle():
 def bundled_files() -> dict[str, Path]:
     """{file name: path} of every FMU and SSP archive bundled in the package ({} when it runs
     from a checkout's sources)."""
+    return dict(_bundled_files())
+
+
+# Once per process: an installed package's files do not change under it, and from a zip
+# archive each lookup would extract the files again.
+@functools.cache
+def _bundled_files() -> dict[str, Path]:
     folder = _bundle()
     if not folder.is_dir():
         return {}
