@@ -1,5 +1,5 @@
-"""`python -m flexlink_piezo sweep …`: a sweep from the command line, its Parquet table and a plot;
-`python -m flexlink_piezo info`: the package's version and the FMUs it bundles.
+"""The command line: `python -m flexlink_piezo sweep …`, a sweep, its Parquet table and a plot;
+`python -m flexlink_piezo info`, the package's version and the FMUs it bundles.
 
     python -m flexlink_piezo sweep --param piezo_constant=1e-3:5e-3:9 --param Kp=0:3000:31 \\
         --out sweep.parquet [--scheduler tcp://host:8786] [--metric peak_abs_strain]

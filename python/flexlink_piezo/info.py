@@ -14,7 +14,8 @@ from typing import IO
 
 from lxml import etree
 
-from .bundle import FMU_VARIABLE, PLANT_FMU, SSP_VARIABLE, SYSTEM_SSP, bundled_files, locate, version
+from .bundle import (FMU_VARIABLE, PLANT_FMU, SSP_VARIABLE, SYSTEM_SSP, bundled_files, locate,
+                     version)
 
 _SSD = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}
 

@@ -35,6 +35,7 @@ from fmpy.model_description import ModelDescription, ScalarVariable
 
 from .bundle import FMU_VARIABLE, PLANT_FMU, locate, missing_file_message
 from .protocols import Controller, Move
+
 #: The columns of a run's DataFrame, in order.
 COLUMNS = [
     "time",

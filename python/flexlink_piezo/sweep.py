@@ -3,10 +3,10 @@
 Each task is a chunk of consecutive points. A worker process unpacks the FMU once — the one
 bundled in its own installed package when the client uses its bundled default, else the file at
 the client's path or shipped to it — cached by the file's SHA-256, which the client sends along
-so a worker never runs a different FMU than asked (a worker with another flexlink_piezo version
-refuses, naming both), and runs its chunks on one instance per worker thread, with fmi2Reset between runs. A point that
-fails — a value the FMU refuses, a diverging run — becomes a row with its message in `error`;
-the others go on.
+so a worker never runs a different FMU than asked (one whose bundled FMU differs, another
+flexlink_piezo version, refuses, naming both versions), and runs its chunks on one instance per
+worker thread, with fmi2Reset between runs. A point that fails — a value the FMU refuses, a
+diverging run — becomes a row with its message in `error`; the others go on.
 """
 
 from __future__ import annotations
@@ -211,7 +211,8 @@ def sweep(
     $FLEXIBLE_LINK_PIEZO_FMU's, or a checkout's) file at the same path, unless `ship_fmu`
     uploads it to each worker (`Client.upload_file`); the default bundled FMU each worker
     takes from its own installed flexlink_piezo. Either way a worker whose file's SHA-256
-    differs from the client's refuses the task, naming both versions. A point's keys are
+    differs from the client's refuses the task, naming the client's flexlink_piezo version
+    (and its own, for a bundled FMU). A point's keys are
     FMU parameter names or `SCENARIO_KEYS`; the rest of each run comes from `scenario`.
     `out`: a Parquet file to write the results to. `progress`: a tqdm bar on stderr.
     """

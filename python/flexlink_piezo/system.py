@@ -29,6 +29,7 @@ from lxml import etree
 
 from .bundle import SSP_VARIABLE, SYSTEM_SSP, locate, missing_file_message
 from .plant import Plant, check_parameter, set_value
+
 #: The component names of the archive's SystemStructure.ssd.
 COMPONENTS = ("motion", "plant", "controller")
 

@@ -174,10 +174,10 @@ def test_the_readme_snippets_run_from_an_empty_directory(venv, tmp_path):
     assert len(table) == 4 and (table["error"] == "").all(), table
     # The same points and scenario (the snippet's) run one by one by the checkout's sources on
     # target/fmu's plant: the LocalCluster sweep of the bundled FMU gives the same bits.
-    serial = tmp_path / "serial.parquet"
+    gains, serial = tmp_path / "gains.parquet", tmp_path / "serial.parquet"
     _in_checkout(
         "import pandas as pd, flexlink_piezo as fl\n"
-        f"points = pd.read_parquet({str(tmp_path / 'gains.parquet')!r})[['Kp', 'link_area_moment']]\n"
+        f"points = pd.read_parquet({str(gains)!r})[['Kp', 'link_area_moment']]\n"
         "t = fl.sweep_serial(points, scenario=fl.Scenario(stop_time=5.0, move_duration=0.5))\n"
         f"t.to_parquet({str(serial)!r})\n"
     )
