@@ -120,6 +120,8 @@ def test_the_wheel_s_metadata_tag_and_files(wheel_file):
         bundled = {n.rsplit("/", 1)[1]: _sha256(z.read(n))
                    for n in names if n.startswith("flexlink_piezo/fmus/")}
         stamped = z.read("flexlink_piezo/VERSION").decode().strip()
+        modules = {n.rsplit("/", 1)[1]: _sha256(z.read(n))
+                   for n in names if re.fullmatch(r"flexlink_piezo/\w+\.py", n)}
     version = _workspace_version()
     assert meta["Name"] == "flexlink_piezo" and meta["Version"] == version == stamped
     assert wheel_file.name == f"flexlink_piezo-{version}-py3-none-linux_x86_64.whl"
@@ -140,6 +142,10 @@ def test_the_wheel_s_metadata_tag_and_files(wheel_file):
     packed = {name: _sha256(p.read_bytes()) for name, p in _packed_files().items()}
     assert {"FlexibleLinkPiezo.fmu", "FlexibleLinkSystem.ssp"} <= packed.keys()
     assert bundled == packed
+    # And the package's modules are the checkout's.
+    sources = {p.name: _sha256(p.read_bytes())
+               for p in (REPO / "python" / "flexlink_piezo").glob("*.py")}
+    assert modules == sources
 
 
 def test_info_names_the_version_and_every_bundled_fmu(venv, tmp_path):
