@@ -1,11 +1,12 @@
-//! The table of an FMU's FMI 2.0 Co-Simulation functions the master calls through: filled
+//! The table of an FMU's FMI 2.0 functions (common, Co-Simulation, Model Exchange) the master
+//! calls through: filled
 //! either from an FMU crate's exports linked into the test ([`in_process_functions!`]) or from
 //! the shared library of its packed archive ([`Functions::from_binding`]), so the one master
 //! drives both the same way.
 
 use fmi_sys::fmi2::*;
 
-/// Hands the one list of the FMI 2.0 common and Co-Simulation functions, `name: fmi-sys type`
+/// Hands the one list of the FMI 2.0 common, Co-Simulation and Model Exchange functions, `name: fmi-sys type`
 /// pairs, to the macro named by its argument: the table's fields, its fill from a linked FMU
 /// and from a loaded library, and its check for missing symbols all expand it, so a function
 /// is named once.
@@ -47,7 +48,17 @@ macro_rules! with_fmi2_functions {
             fmi2GetRealStatus: fmi2GetRealStatusTYPE,
             fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
             fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
-            fmi2GetStringStatus: fmi2GetStringStatusTYPE
+            fmi2GetStringStatus: fmi2GetStringStatusTYPE,
+            fmi2EnterEventMode: fmi2EnterEventModeTYPE,
+            fmi2NewDiscreteStates: fmi2NewDiscreteStatesTYPE,
+            fmi2EnterContinuousTimeMode: fmi2EnterContinuousTimeModeTYPE,
+            fmi2CompletedIntegratorStep: fmi2CompletedIntegratorStepTYPE,
+            fmi2SetTime: fmi2SetTimeTYPE,
+            fmi2SetContinuousStates: fmi2SetContinuousStatesTYPE,
+            fmi2GetDerivatives: fmi2GetDerivativesTYPE,
+            fmi2GetEventIndicators: fmi2GetEventIndicatorsTYPE,
+            fmi2GetContinuousStates: fmi2GetContinuousStatesTYPE,
+            fmi2GetNominalsOfContinuousStates: fmi2GetNominalsOfContinuousStatesTYPE
         }
     };
 }
@@ -55,7 +66,8 @@ macro_rules! with_fmi2_functions {
 /// The table's definition, from the list.
 macro_rules! define_functions {
     ($($f:ident: $t:ident),*) => {
-        /// Every function of the FMI 2.0 common and Co-Simulation interfaces, as fmi-sys types
+        /// Every function of the FMI 2.0 common, Co-Simulation and Model Exchange interfaces
+        /// (the glue exports all of them from every FMU), as fmi-sys types
         /// them (`Option`: a library may lack one; [`Functions::missing`] names those).
         #[allow(non_snake_case, missing_docs)] // the fields are the FMI functions' own names
         #[derive(Clone, Copy, Debug)]
@@ -110,7 +122,7 @@ impl Functions {
         with_fmi2_functions!(take)
     }
 
-    /// The names of the functions the table lacks (empty for a complete Co-Simulation FMU).
+    /// The names of the functions the table lacks (empty for an FMU of the glue).
     pub fn missing(&self) -> Vec<&'static str> {
         let mut out = Vec::new();
         macro_rules! check {

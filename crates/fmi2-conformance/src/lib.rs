@@ -2,12 +2,14 @@
 //!
 //! - [`functions`]: the table of an FMU's FMI 2.0 functions, from its crate's exports linked
 //!   into a test ([`in_process_functions!`]) or from the shared library of its packed archive;
-//! - [`master`]: the one in-process master every test drives an FMU with ([`Fmu`]);
+//! - [`master`]: the one in-process master every test drives an FMU with ([`Fmu`]), and
+//!   [`exchange`], its Model Exchange calls and a small event-driven run;
 //! - [`packed`]: the workspace's FMUs discovered from their manifests and packed once per test
 //!   process;
 //! - [`subject`]: one packed FMU loaded with the `fmi` crate's importer, and its own
 //!   `modelDescription.xml` read with `fmi2_description`;
-//! - [`cases`]: the glue-level conformance cases, each a function over a [`Subject`];
+//! - [`cases`]: the glue-level conformance cases, each a function over a [`Subject`] (the
+//!   Model Exchange ones for every FMU that declares it);
 //! - [`probes`]: the handle probes, which a runner runs in child processes.
 //!
 //! `tests/every_fmu.rs` runs every case and probe on every FMU [`fmu_discovery::discover`]
@@ -16,6 +18,7 @@
 #[macro_use]
 pub mod functions;
 pub mod cases;
+pub mod exchange;
 pub mod master;
 pub mod packed;
 pub mod probes;

@@ -1,4 +1,5 @@
-//! The in-process master every test drives an FMU with: one Co-Simulation instance called
+//! The in-process master every test drives an FMU with: one instance (Co-Simulation, or Model
+//! Exchange through [`Fmu::try_instantiate_as`] and the calls of `exchange.rs`) called
 //! through a [`Functions`] table (an FMU crate's exports or a loaded library, the same calls a
 //! C master makes), logging through the recorder under a unique name.
 
@@ -19,7 +20,7 @@ pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
 /// masters write it; the project's FMUs read no resources).
 pub const RESOURCES: &CStr = c"file:///tmp/fmu%20res/";
 
-/// One Co-Simulation instance under a unique name; freed on drop.
+/// One instance under a unique name; freed on drop.
 pub struct Fmu {
     /// The instance handle, for calling the functions directly.
     pub c: fmi2Component,
@@ -39,6 +40,26 @@ impl Fmu {
         resources: &CStr,
         logging_on: bool,
     ) -> Result<Fmu, Vec<Message>> {
+        Self::try_instantiate_as(
+            api,
+            fmi2Type_fmi2CoSimulation,
+            prefix,
+            guid,
+            resources,
+            logging_on,
+        )
+    }
+
+    /// fmi2Instantiate of `fmu_type` (fmi2ModelExchange or fmi2CoSimulation), otherwise as
+    /// [`Fmu::try_instantiate`].
+    pub fn try_instantiate_as(
+        api: &'static Functions,
+        fmu_type: fmi2Type,
+        prefix: &str,
+        guid: &str,
+        resources: &CStr,
+        logging_on: bool,
+    ) -> Result<Fmu, Vec<Message>> {
         let name = recorder::unique_name(prefix);
         let functions = recorder::callbacks();
         let c_name = CString::new(name.as_str()).expect("no NUL in an instance name");
@@ -48,7 +69,7 @@ impl Fmu {
         let c = unsafe {
             fmi!(api.fmi2Instantiate)(
                 c_name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
+                fmu_type,
                 guid.as_ptr(),
                 resources.as_ptr(),
                 &functions,

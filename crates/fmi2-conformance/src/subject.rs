@@ -83,6 +83,45 @@ impl Subject {
             .unwrap_or_else(|log| panic!("{}: fmi2Instantiate refused: {log:?}", self.id))
     }
 
+    /// Whether the description declares Model Exchange.
+    pub fn model_exchange(&self) -> bool {
+        self.description.has_model_exchange
+    }
+
+    /// A new Model Exchange instance named after `prefix` (made unique), logging off.
+    ///
+    /// # Panics
+    /// If the FMU refuses, with what it logged.
+    pub fn instantiate_me(&self, prefix: &str) -> Fmu {
+        let prefix = format!("{}:{prefix}", self.id);
+        Fmu::try_instantiate_as(
+            self.api,
+            fmi_sys::fmi2::fmi2Type_fmi2ModelExchange,
+            &prefix,
+            self.guid(),
+            &self.resources,
+            false,
+        )
+        .unwrap_or_else(|log| panic!("{}: fmi2Instantiate(ME) refused: {log:?}", self.id))
+    }
+
+    /// The number of continuous states (the description's `<Derivatives>`).
+    pub fn continuous_states(&self) -> usize {
+        self.description.derivatives.len()
+    }
+
+    /// `numberOfEventIndicators` (0 when absent).
+    pub fn event_indicators(&self) -> usize {
+        self.description
+            .number_of_event_indicators
+            .as_deref()
+            .map_or(0, |n| {
+                n.trim()
+                    .parse()
+                    .unwrap_or_else(|_| panic!("{}: numberOfEventIndicators {n:?}", self.id))
+            })
+    }
+
     /// A new instance, set up at t = 0 and initialised with every start value.
     pub fn initialized(&self, prefix: &str) -> Fmu {
         let f = self.instantiate(prefix);

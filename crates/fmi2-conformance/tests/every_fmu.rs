@@ -81,6 +81,11 @@ suite!(
     refused_state_bytes,
     state_handles,
     threads,
+    instantiate_model_exchange,
+    model_exchange_calls_in_the_wrong_phase,
+    model_exchange_bad_sizes,
+    model_exchange_null_pointers_and_non_finite_values,
+    model_exchange_states,
 );
 
 /// Runs handle probe `n` on every FMU, each in a child process: this test binary again, told

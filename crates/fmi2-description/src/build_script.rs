@@ -175,4 +175,62 @@ model-identifier = "Sample"
         let e = generate_checked(MANIFEST, &crossed).unwrap_err();
         assert!(e.contains("min=6 exceeds max=5"), "{e}");
     }
+
+    /// [`description`] with a Real state `x` of derivative `der_x`, and Model Exchange under
+    /// `me_id` with `indicators` event indicators.
+    fn with_model_exchange(me_id: &str, indicators: usize) -> String {
+        rehash(
+            &description("Sample")
+                .replace(
+                    "<CoSimulation",
+                    &format!("<ModelExchange modelIdentifier=\"{me_id}\"/>\n  <CoSimulation"),
+                )
+                .replace(
+                    "guid=",
+                    &format!("numberOfEventIndicators=\"{indicators}\" guid="),
+                )
+                .replace(
+                    "</ModelVariables>",
+                    r#"<ScalarVariable name="x" valueReference="2" description="a state"
+        causality="local" variability="continuous"><Real/></ScalarVariable>
+    <ScalarVariable name="der_x" valueReference="3" description="its rate"
+        causality="local" variability="continuous"><Real derivative="2"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Derivatives><Unknown index="3"/></Derivatives></ModelStructure>"#,
+                ),
+        )
+    }
+
+    #[test]
+    fn model_exchange_is_generated_with_its_sizes() {
+        let source = generate_checked(MANIFEST, &with_model_exchange("Sample", 2)).unwrap();
+        assert!(
+            source.contains("model_exchange: true, continuous_states: 1, event_indicators: 2"),
+            "{source}"
+        );
+        let cs = generate_checked(MANIFEST, &description("Sample")).unwrap();
+        assert!(
+            cs.contains("model_exchange: false, continuous_states: 0, event_indicators: 0"),
+            "{cs}"
+        );
+    }
+
+    #[test]
+    fn model_exchange_under_another_identifier_or_states_without_it_are_refused() {
+        let e = generate_checked(MANIFEST, &with_model_exchange("Other", 0)).unwrap_err();
+        assert!(e.contains("one binary serves both interfaces"), "{e}");
+        let no_me = rehash(
+            &with_model_exchange("Sample", 0)
+                .replace("<ModelExchange modelIdentifier=\"Sample\"/>", ""),
+        );
+        let e = generate_checked(MANIFEST, &no_me).unwrap_err();
+        assert!(
+            e.contains("1 continuous states and 0 event indicators"),
+            "{e}"
+        );
+        let bad_index =
+            rehash(&with_model_exchange("Sample", 0).replace("index=\"3\"", "index=\"1\""));
+        let e = generate_checked(MANIFEST, &bad_index).unwrap_err();
+        assert!(e.contains("k is not a continuous Real"), "{e}");
+    }
 }

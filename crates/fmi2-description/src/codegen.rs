@@ -16,7 +16,9 @@ use std::fmt::Write as _;
 use crate::guid::{blank_guid, content_guid};
 use crate::reader::{ModelDescription, Variable};
 
-/// Parses `xml` and checks what the FMI glue relies on: FMI 2.0, Co-Simulation only, the guid
+/// Parses `xml` and checks what the FMI glue relies on: FMI 2.0, Co-Simulation (and Model
+/// Exchange under the same model identifier, if declared, with its continuous states and event
+/// indicators; neither without it), the guid
 /// equal to the content hash, unique value references and names, a description on every
 /// variable, only Real, Integer and Boolean variables with parseable start values and bounds,
 /// and every start value within its variable's bounds.
@@ -37,8 +39,21 @@ pub fn check_for_export(xml: &str) -> Result<ModelDescription, String> {
     if md.cs_model_identifier.is_none() {
         return Err("the description must declare <CoSimulation modelIdentifier=…>".into());
     }
-    if md.has_model_exchange {
-        return Err("the FMI glue implements Co-Simulation only: remove <ModelExchange>".into());
+    if md.has_model_exchange && md.me_model_identifier != md.cs_model_identifier {
+        // One binary serves both interfaces, so both must name it.
+        return Err(format!(
+            "<ModelExchange modelIdentifier={:?}> must equal <CoSimulation modelIdentifier={:?}>: \
+             one binary serves both interfaces",
+            md.me_model_identifier.as_deref().unwrap_or_default(),
+            md.cs_model_identifier.as_deref().unwrap_or_default()
+        ));
+    }
+    let (states, indicators) = model_exchange_sizes(&md)?;
+    if !md.has_model_exchange && (states > 0 || indicators > 0) {
+        return Err(format!(
+            "{states} continuous states and {indicators} event indicators are declared, but \
+             no <ModelExchange>: a Co-Simulation-only FMU of the glue declares neither"
+        ));
     }
     let mut vrs = HashSet::new();
     let mut names = HashSet::new();
@@ -75,6 +90,41 @@ pub fn check_for_export(xml: &str) -> Result<ModelDescription, String> {
         }
     }
     Ok(md)
+}
+
+/// The number of continuous states (the `<Derivatives>` of the model structure, each the
+/// index of a continuous Real variable) and of event indicators (`numberOfEventIndicators`,
+/// 0 when absent).
+pub fn model_exchange_sizes(md: &ModelDescription) -> Result<(usize, usize), String> {
+    for index in &md.derivatives {
+        let i: usize = index
+            .trim()
+            .parse()
+            .map_err(|e| format!("<Derivatives><Unknown index=\"{index}\">: {e}"))?;
+        let v = i
+            .checked_sub(1)
+            .and_then(|k| md.variables.get(k))
+            .ok_or_else(|| {
+                format!(
+                    "<Derivatives><Unknown index=\"{i}\">: there are {} variables",
+                    md.variables.len()
+                )
+            })?;
+        if v.type_name != "Real" || v.variability != "continuous" {
+            return Err(format!(
+                "<Derivatives><Unknown index=\"{i}\">: {} is not a continuous Real",
+                v.name
+            ));
+        }
+    }
+    let indicators = match md.number_of_event_indicators.as_deref() {
+        None => 0,
+        Some(n) => n
+            .trim()
+            .parse()
+            .map_err(|e| format!("numberOfEventIndicators=\"{n}\": {e}"))?,
+    };
+    Ok((md.derivatives.len(), indicators))
 }
 
 /// `natural_frequency[3]` → `NATURAL_FREQUENCY_3`.
@@ -260,10 +310,13 @@ pub fn generate(md: &ModelDescription, source: &str) -> Result<String, String> {
         "/// All of the above that the FMI glue takes, as `Model::DESCRIPTION`."
     )
     .unwrap();
+    let (states, indicators) = model_exchange_sizes(md)?;
     writeln!(
         s,
         "pub const DESCRIPTION: Description = Description {{ guid: GUID, model_identifier: \
-         MODEL_IDENTIFIER, variables: VARIABLES, log_categories: LOG_CATEGORIES }};"
+         MODEL_IDENTIFIER, variables: VARIABLES, log_categories: LOG_CATEGORIES, \
+         model_exchange: {}, continuous_states: {states}, event_indicators: {indicators} }};",
+        md.has_model_exchange
     )
     .unwrap();
     Ok(s)

@@ -1,6 +1,7 @@
 //! Reading an FMI 2.0 `modelDescription.xml` with quick-xml: the model's identity, its
-//! Co-Simulation flags, the default experiment, the log categories and every scalar variable
-//! with its causality, variability, type, unit, start value and bounds.
+//! Co-Simulation flags and Model Exchange identifier, the default experiment, the log
+//! categories, every scalar variable with its causality, variability, type, unit, start value
+//! and bounds, and the model structure's continuous-state derivatives.
 
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
@@ -68,6 +69,13 @@ pub struct ModelDescription {
     pub cs_flags: Vec<(String, String)>,
     /// Whether the description also declares `<ModelExchange>`.
     pub has_model_exchange: bool,
+    /// `modelIdentifier` of the `<ModelExchange>` element, if there is one.
+    pub me_model_identifier: Option<String>,
+    /// `numberOfEventIndicators` of the root element, as written.
+    pub number_of_event_indicators: Option<String>,
+    /// The `index` of each `<ModelStructure><Derivatives><Unknown>`, as written, in document
+    /// order: one per continuous state.
+    pub derivatives: Vec<String>,
     /// The `<DefaultExperiment>`, if any.
     pub default_experiment: Option<DefaultExperiment>,
     /// `<Unit name=…>` of the UnitDefinitions, in document order.
@@ -173,6 +181,7 @@ impl ModelDescription {
                     md.description = get("description").unwrap_or_default();
                     md.version = get("version");
                     md.generation_tool = get("generationTool");
+                    md.number_of_event_indicators = get("numberOfEventIndicators");
                 }
                 (None, other) => {
                     return err(format!(
@@ -186,7 +195,16 @@ impl ModelDescription {
                         .filter(|(k, _)| k != "modelIdentifier")
                         .collect();
                 }
-                (Some("fmiModelDescription"), "ModelExchange") => md.has_model_exchange = true,
+                (Some("fmiModelDescription"), "ModelExchange") => {
+                    md.has_model_exchange = true;
+                    md.me_model_identifier = attrs.get("modelIdentifier").cloned();
+                }
+                (Some("Derivatives"), "Unknown")
+                    if path.len() >= 2 && path[path.len() - 2] == "ModelStructure" =>
+                {
+                    md.derivatives
+                        .push(attrs.get("index").cloned().unwrap_or_default());
+                }
                 (Some("fmiModelDescription"), "DefaultExperiment") => {
                     let get = |k: &str| attrs.get(k).cloned();
                     md.default_experiment = Some(DefaultExperiment {
@@ -339,6 +357,30 @@ mod tests {
   </ModelVariables>
   <ModelStructure><Outputs><Unknown index="1"/></Outputs></ModelStructure>
 </fmiModelDescription>"#;
+
+    #[test]
+    fn reads_model_exchange_event_indicators_and_derivatives() {
+        let md = ModelDescription::parse(SAMPLE).unwrap();
+        assert!(!md.has_model_exchange);
+        assert_eq!(md.me_model_identifier, None);
+        assert!(md.derivatives.is_empty());
+        let me = SAMPLE
+            .replace(
+                "generationTool=\"hand\">",
+                "generationTool=\"hand\" numberOfEventIndicators=\"2\">\n  \
+                 <ModelExchange modelIdentifier=\"Sample\"/>",
+            )
+            .replace(
+                "</Outputs></ModelStructure>",
+                "</Outputs><Derivatives><Unknown index=\"4\"/><Unknown index=\"1\" \
+                 dependencies=\"\"/></Derivatives></ModelStructure>",
+            );
+        let md = ModelDescription::parse(&me).unwrap();
+        assert!(md.has_model_exchange);
+        assert_eq!(md.me_model_identifier.as_deref(), Some("Sample"));
+        assert_eq!(md.number_of_event_indicators.as_deref(), Some("2"));
+        assert_eq!(md.derivatives, vec!["4", "1"]);
+    }
 
     #[test]
     fn reads_identity_flags_and_experiment() {

@@ -1,6 +1,7 @@
 //! [`export_fmi2!`]: the exported C functions of one FMU.
 
-/// Emits, at the root of the invoking crate, the FMI 2.0 Co-Simulation functions
+/// Emits, at the root of the invoking crate, the FMI 2.0 Co-Simulation and Model Exchange
+/// functions
 /// (`#[no_mangle] pub unsafe extern "C" fn fmi2…`) of the [`Model`](crate::Model) type given,
 /// each delegating to the generic function of this crate, and each checked at compile time
 /// against `fmi-sys`'s `fmi2…TYPE` typedef (the `const _` lines). Invoke it once per FMU crate.
@@ -478,5 +479,7 @@ macro_rules! export_fmi2 {
             )
         }
         const _: $crate::fmi_sys::fmi2::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+
+        $crate::export_fmi2_model_exchange!($model);
     };
 }

@@ -1,13 +1,16 @@
-//! The exported FMI 2.0 Co-Simulation functions as generic Rust functions over a [`Model`]
-//! (the [`export_fmi2!`](crate::export_fmi2) macro gives them their C names): the life cycle
-//! here, variables in [`crate::access`], FMU states in [`crate::states`].
+//! The exported FMI 2.0 functions as generic Rust functions over a [`Model`] (the
+//! [`export_fmi2!`](crate::export_fmi2) macro gives them their C names): the life cycle here,
+//! variables in [`crate::access`], FMU states in [`crate::states`], Model Exchange's own in
+//! [`crate::exchange`].
 //!
 //! Each one runs its body through [`guard`]: the component is looked up in the process-wide
 //! table of live instances ([`crate::handles`]) before anything is read through it, so a
 //! component fmi2Instantiate never returned (null, any pointer) or one already freed gives
 //! fmi2Error with a message naming the function and the handle, logged through a live
-//! instance of the same FMU or else to standard error ([`crate::stray`]); a call not allowed
-//! in the current state gives fmi2Error with a logged message, a refusal or failure of the
+//! instance of the same FMU or else to standard error ([`crate::stray`]); a call of the other
+//! interface's (fmi2DoStep on a Model Exchange instance, fmi2GetDerivatives on a
+//! Co-Simulation one) or not allowed in the current state gives fmi2Error with a logged
+//! message, a refusal or failure of the
 //! body is logged and returned as fmi2Error, and a panic becomes fmi2Fatal (it never unwinds
 //! into the master).
 //!
@@ -27,7 +30,7 @@ use crate::instance::Instance;
 use crate::logger::{c_str_lossy, Category, Logger};
 use crate::model::Model;
 use crate::outcome::{refuse, Failure, Outcome};
-use crate::phase::{Function, Phase};
+use crate::phase::{Function, Interface, Phase};
 
 /// Runs `body` on `M`'s instance behind `c` if `func` is allowed in its current state.
 pub unsafe fn guard<M: Model>(
@@ -43,6 +46,16 @@ pub unsafe fn guard<M: Model>(
             return fmi2Status_fmi2Error;
         }
     };
+    if let Some(only) = func.interface().filter(|&i| i != inst.ctx.interface()) {
+        inst.log(
+            Category::Error,
+            &format!(
+                "{name}: a {only:?} function, but this instance was made for {:?}",
+                inst.ctx.interface()
+            ),
+        );
+        return fmi2Status_fmi2Error;
+    }
     if !func.allowed().contains(&inst.ctx.phase()) {
         inst.log(
             Category::Error,
@@ -181,7 +194,11 @@ unsafe fn make<M: Model>(
     // Errors only (they are always logged): the copy that carries messages about components
     // that are no live instance.
     let fallback = Logger::new(functions, inst_name, false, M::LOG_CATEGORIES);
-    let inst = Instance::<M>::new(logger);
+    let interface = match fmu_type {
+        x if x == fmi2Type_fmi2ModelExchange => Interface::ModelExchange,
+        _ => Interface::CoSimulation,
+    };
+    let inst = Instance::<M>::new(logger, interface);
     let fail = |m: String| {
         inst.log(Category::Error, &format!("fmi2Instantiate: {m}"));
         None
@@ -192,10 +209,20 @@ unsafe fn make<M: Model>(
     if name.is_null() {
         return fail("instanceName is NULL".into());
     }
-    if fmu_type != fmi2Type_fmi2CoSimulation {
-        return fail(format!(
-            "fmuType = {fmu_type}: this FMU implements Co-Simulation only"
-        ));
+    match fmu_type {
+        x if x == fmi2Type_fmi2CoSimulation => {}
+        x if x == fmi2Type_fmi2ModelExchange && M::DESCRIPTION.model_exchange => {}
+        x if x == fmi2Type_fmi2ModelExchange => {
+            return fail(format!(
+                "fmuType = {fmu_type} (fmi2ModelExchange): this FMU implements Co-Simulation \
+                 only"
+            ))
+        }
+        _ => {
+            return fail(format!(
+                "fmuType = {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+            ))
+        }
     }
     let given = c_str_lossy(guid);
     if given != M::GUID {

@@ -10,7 +10,7 @@ use crate::handles::{self, Kind, Refused, INSTANCES};
 use crate::logger::{Category, Logger};
 use crate::model::{Context, Model};
 use crate::outcome::{refuse, Failure, Outcome};
-use crate::phase::Phase;
+use crate::phase::{Interface, Phase};
 use crate::state::{Registry, Snapshot, StateBox};
 use crate::stray;
 
@@ -30,10 +30,10 @@ pub struct Instance<M: Model> {
 }
 
 impl<M: Model> Instance<M> {
-    /// A freshly instantiated instance.
-    pub fn new(logger: Logger) -> Self {
+    /// A freshly instantiated instance of `interface`.
+    pub fn new(logger: Logger, interface: Interface) -> Self {
         Instance {
-            ctx: Context::new(logger),
+            ctx: Context::new(logger, interface),
             model: M::default(),
             states: Arc::default(),
         }
@@ -143,14 +143,18 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// fmi2ExitInitializationMode. The model's refusal (parameters it cannot start from, all
+    /// fmi2ExitInitializationMode, to `StepComplete` (Co-Simulation) or `EventMode` (Model
+    /// Exchange, where the master then makes the initial event iteration). The model's refusal (parameters it cannot start from, all
     /// of them named) leaves the instance in initialization mode, so the master can set other
     /// values and call again, or free it; the model's failure puts it in `Error` (the guard's
     /// handling of a [`Failure::Failed`]).
     pub fn exit_initialization_mode(&mut self) -> Outcome {
         match self.model.exit_initialization(&self.ctx) {
             Ok(()) => {
-                self.set_phase(Phase::StepComplete);
+                self.set_phase(match self.ctx.interface {
+                    Interface::CoSimulation => Phase::StepComplete,
+                    Interface::ModelExchange => Phase::EventMode,
+                });
                 Ok(())
             }
             // Values the master can still change: the phase stays InitializationMode.
@@ -213,8 +217,16 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// Puts the instance in the state `s` (also from `Error`); unchanged if the model refuses.
+    /// Puts the instance in the state `s` (also from `Error`); unchanged if the model refuses
+    /// or if `s` was taken in a state of the other interface.
     pub fn restore(&mut self, s: &Snapshot<M::Snapshot>) -> Outcome {
+        if let Some(other) = s.phase.interface().filter(|&i| i != self.ctx.interface) {
+            return refuse(format!(
+                "the state was taken in {:?}, a state of a {other:?} instance; this instance \
+                 was made for {:?}",
+                s.phase, self.ctx.interface
+            ));
+        }
         self.model.restore(&self.ctx, s)?;
         self.ctx.time = s.time;
         self.ctx.start_time = s.start_time;

@@ -1,11 +1,14 @@
-//! The generic FMI 2.0 Co-Simulation glue of the project's FMUs.
+//! The generic FMI 2.0 glue of the project's FMUs: Co-Simulation, and Model Exchange for a
+//! model that opts in (its description declares `<ModelExchange>`, its [`Model`] supplies the
+//! continuous states, derivatives, event indicators and discrete updates).
 //!
 //! An FMU crate implements [`Model`] (its generated [`Description`], a [field table](table)
 //! saying where each variable lives, its initialisation, step and state), invokes
 //! [`export_fmi2!`] once, and calls [`table_check`] from one test; the glue supplies
 //! everything else, the same for every FMU:
 //!
-//! - [`phase`]: the state machine and the one table of which function is allowed when;
+//! - [`phase`]: the state machine of both interfaces and the one table of which function is
+//!   allowed when, and for which interface;
 //! - [`functions`]: the guard around every C entry point (components checked against the
 //!   table of live instances, panics caught as fmi2Fatal, refusals vs failures) and the
 //!   life-cycle functions;
@@ -23,11 +26,15 @@
 //!   defaults against its description;
 //! - [`state`] and [`states`]: FMU states, their handles and their versioned serialization
 //!   (a state freed through any instance of the FMU; fmi2FreeInstance frees those left);
+//! - [`exchange`]: the Model Exchange functions (modes, time, continuous states, derivatives,
+//!   event indicators, discrete updates), their sizes checked against the description;
 //! - [`logger`]: messages to the master, honouring the log categories, `%` escaped.
 
 pub mod access;
 pub mod check;
+pub mod exchange;
 mod export;
+mod export_me;
 pub mod functions;
 pub mod handles;
 pub mod instance;
@@ -47,9 +54,9 @@ pub use fmi_sys;
 pub use check::table_check;
 pub use instance::{Instance, TIME_TOLERANCE};
 pub use logger::{Category, Logger};
-pub use model::{Context, Model};
+pub use model::{Context, EventUpdate, Model};
 pub use outcome::{fail, refuse, Failure, Outcome};
-pub use phase::{Function, Phase};
+pub use phase::{Function, Interface, Phase};
 pub use state::Snapshot;
 pub use table::{Field, FieldOf, Fields};
 pub use variables::{unhandled, Causality, Description, Start, Type, Variability, Variable};

@@ -18,15 +18,17 @@ use serde::Serialize;
 
 use crate::logger::{Category, Logger};
 use crate::outcome::Outcome;
-use crate::phase::Phase;
+use crate::phase::{Interface, Phase};
 use crate::state::Snapshot;
 use crate::table::Fields;
 use crate::variables::{Description, Variable};
 
-/// The glue's part of an instance: the master's logger, the phase and the experiment's times.
+/// The glue's part of an instance: the master's logger, the interface, the phase and the
+/// experiment's times.
 #[derive(Debug)]
 pub struct Context {
     pub(crate) logger: Logger,
+    pub(crate) interface: Interface,
     pub(crate) phase: Phase,
     pub(crate) time: f64,
     pub(crate) start_time: f64,
@@ -34,9 +36,10 @@ pub struct Context {
 }
 
 impl Context {
-    pub(crate) fn new(logger: Logger) -> Context {
+    pub(crate) fn new(logger: Logger, interface: Interface) -> Context {
         Context {
             logger,
+            interface,
             phase: Phase::Instantiated,
             time: 0.0,
             start_time: 0.0,
@@ -49,7 +52,13 @@ impl Context {
         self.phase
     }
 
-    /// The FMU's time: the start time, then the end of the last successful step.
+    /// The interface the instance was made for.
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    /// The FMU's time: the start time, then the end of the last successful step
+    /// (Co-Simulation) or the time the master last set (Model Exchange, fmi2SetTime).
     pub fn time(&self) -> f64 {
         self.time
     }
@@ -182,4 +191,72 @@ pub trait Model: Default + 'static {
         let _ = state;
         Ok(())
     }
+
+    // Model Exchange. The glue calls these only for an instance made with fmi2ModelExchange
+    // of an FMU whose description declares it, with slices of exactly the description's
+    // `continuous_states` (x) and `event_indicators` (z) elements; every slice a default
+    // below fills is therefore empty unless the model declares states or indicators, in which
+    // case it overrides them. The model reads the time, set by fmi2SetTime, from `ctx`.
+
+    /// fmi2GetContinuousStates: the states now into `x`.
+    fn continuous_states(&mut self, ctx: &Context, x: &mut [f64]) -> Outcome {
+        let _ = (ctx, x);
+        Ok(())
+    }
+
+    /// fmi2SetContinuousStates: the states the master's integrator proposes (finite, checked).
+    /// A refusal must leave the model as it was.
+    fn set_continuous_states(&mut self, ctx: &Context, x: &[f64]) -> Outcome {
+        let _ = (ctx, x);
+        Ok(())
+    }
+
+    /// fmi2GetNominalsOfContinuousStates: each state's typical magnitude (default 1).
+    fn nominals(&mut self, ctx: &Context, nominal: &mut [f64]) -> Outcome {
+        let _ = ctx;
+        nominal.fill(1.0);
+        Ok(())
+    }
+
+    /// fmi2GetDerivatives: ẋ at the time and states now.
+    fn derivatives(&mut self, ctx: &Context, dx: &mut [f64]) -> Outcome {
+        let _ = (ctx, dx);
+        Ok(())
+    }
+
+    /// fmi2GetEventIndicators: the indicators now (an event where one changes sign).
+    fn event_indicators(&mut self, ctx: &Context, z: &mut [f64]) -> Outcome {
+        let _ = (ctx, z);
+        Ok(())
+    }
+
+    /// fmi2NewDiscreteStates: the discrete update at an event at `ctx.time()` (a time event
+    /// the model announced, a state event, or any event the master chose to make, such as an
+    /// input change: a model must update only what is due). The default has no discrete
+    /// states and no time events.
+    fn update_discrete_states(&mut self, ctx: &Context) -> Outcome<EventUpdate> {
+        let _ = ctx;
+        Ok(EventUpdate::default())
+    }
+
+    /// fmi2CompletedIntegratorStep: whether the model asks for an event now (a step event).
+    fn completed_integrator_step(&mut self, ctx: &Context) -> Outcome<bool> {
+        let _ = ctx;
+        Ok(false)
+    }
+}
+
+/// What one discrete update (fmi2NewDiscreteStates) tells the master.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventUpdate {
+    /// Another update is needed at the same time (event iteration).
+    pub again: bool,
+    /// The model asks to end the simulation.
+    pub terminate: bool,
+    /// The continuous states' values changed (a re-initialisation).
+    pub values_changed: bool,
+    /// Their nominals changed.
+    pub nominals_changed: bool,
+    /// The next time event, if the model has one.
+    pub next_time_event: Option<f64>,
 }

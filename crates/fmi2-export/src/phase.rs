@@ -1,19 +1,32 @@
-//! The Co-Simulation state machine and the one table of which function may be called in which
-//! state (FMI 2.0 §4.2.4).
+//! The state machine of both interfaces and the one table of which function may be called in
+//! which state and by an instance of which interface (FMI 2.0 §4.2.4 for Co-Simulation,
+//! §3.2.3 for Model Exchange).
 
 use serde::{Deserialize, Serialize};
 
-/// The Co-Simulation state machine. Steps are synchronous, so there is no stepInProgress; a
-/// failed step leads to `Error`, a caught panic to `Fatal`.
+/// The interface an instance was made for (fmi2Instantiate's fmuType).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    /// fmi2CoSimulation: the FMU steps itself with fmi2DoStep.
+    CoSimulation,
+    /// fmi2ModelExchange: the master integrates the continuous states and handles events.
+    ModelExchange,
+}
+
+/// The state machine of both interfaces. Co-Simulation steps are synchronous, so there is no
+/// stepInProgress; a failed call leads to `Error`, a caught panic to `Fatal`. Model Exchange
+/// leaves initialisation for `EventMode` and alternates it with `ContinuousTimeMode`;
+/// Co-Simulation leaves it for `StepComplete`.
 ///
-/// The variant order is part of the serialized state format (postcard writes the index).
+/// The variant order is part of the serialized state format (postcard writes the index): the
+/// Model Exchange modes come last, so a Co-Simulation state's bytes are what they were.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {
     /// After fmi2Instantiate or fmi2Reset.
     Instantiated,
     /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
     InitializationMode,
-    /// Ready for fmi2DoStep.
+    /// Co-Simulation: ready for fmi2DoStep.
     StepComplete,
     /// After fmi2Terminate.
     Terminated,
@@ -21,27 +34,85 @@ pub enum Phase {
     Error,
     /// An internal error: only fmi2FreeInstance is allowed.
     Fatal,
+    /// Model Exchange: at an event (after initialisation, fmi2EnterEventMode), where discrete
+    /// states change with fmi2NewDiscreteStates.
+    EventMode,
+    /// Model Exchange: between events, where the master integrates the continuous states.
+    ContinuousTimeMode,
 }
 
-use Phase::{Error, InitializationMode, Instantiated, StepComplete, Terminated};
+impl Phase {
+    /// The interface whose instances alone reach this state, if only one's do.
+    pub fn interface(self) -> Option<Interface> {
+        match self {
+            StepComplete => Some(Interface::CoSimulation),
+            EventMode | ContinuousTimeMode => Some(Interface::ModelExchange),
+            _ => None,
+        }
+    }
+}
+
+use Phase::{
+    ContinuousTimeMode, Error, EventMode, InitializationMode, Instantiated, StepComplete,
+    Terminated,
+};
 
 const NOT_FATAL: &[Phase] = &[
     Instantiated,
     InitializationMode,
     StepComplete,
+    EventMode,
+    ContinuousTimeMode,
     Terminated,
     Error,
 ];
-const GETTABLE: &[Phase] = &[InitializationMode, StepComplete, Terminated, Error];
-const SETTABLE: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
+const GETTABLE: &[Phase] = &[
+    InitializationMode,
+    StepComplete,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+];
+const SETTABLE: &[Phase] = &[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    EventMode,
+    ContinuousTimeMode,
+];
+const CS_SETTABLE: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
 const AFTER_INIT: &[Phase] = &[StepComplete, Terminated, Error];
 const INSTANTIATED: &[Phase] = &[Instantiated];
 const INITIALIZING: &[Phase] = &[InitializationMode];
 const STEPPING: &[Phase] = &[StepComplete];
+const RUNNING: &[Phase] = &[StepComplete, EventMode, ContinuousTimeMode];
+const EVENT: &[Phase] = &[EventMode];
+const CONTINUOUS: &[Phase] = &[ContinuousTimeMode];
+const EVENT_OR_CONTINUOUS: &[Phase] = &[EventMode, ContinuousTimeMode];
+const STATES_READABLE: &[Phase] = &[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+];
+const DERIVATIVES_READABLE: &[Phase] = &[EventMode, ContinuousTimeMode, Terminated, Error];
+const NOMINALS_READABLE: &[Phase] = &[
+    Instantiated,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+];
+
+const BOTH: Option<Interface> = None;
+const CS: Option<Interface> = Some(Interface::CoSimulation);
+const ME: Option<Interface> = Some(Interface::ModelExchange);
 
 /// Declares [`Function`] with each variant's C name and allowed states, in one table.
 macro_rules! functions {
-    ($($name:ident => $allowed:expr,)*) => {
+    ($($name:ident => $allowed:expr, $interface:expr;)*) => {
         /// An exported function that runs behind the guard (all but fmi2GetTypesPlatform,
         /// fmi2GetVersion, fmi2Instantiate and fmi2FreeInstance).
         #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -66,41 +137,58 @@ macro_rules! functions {
                     $(Function::$name => $allowed,)*
                 }
             }
+
+            /// The interface whose instances alone may call it (None: both).
+            pub fn interface(self) -> Option<Interface> {
+                match self {
+                    $(Function::$name => $interface,)*
+                }
+            }
         }
     };
 }
 
 functions! {
-    SetDebugLogging => NOT_FATAL,
-    SetupExperiment => INSTANTIATED,
-    EnterInitializationMode => INSTANTIATED,
-    ExitInitializationMode => INITIALIZING,
-    Terminate => STEPPING,
-    Reset => NOT_FATAL,
-    GetReal => GETTABLE,
-    GetInteger => GETTABLE,
-    GetBoolean => GETTABLE,
-    GetString => GETTABLE,
-    SetReal => SETTABLE,
-    SetInteger => SETTABLE,
-    SetBoolean => SETTABLE,
-    SetString => SETTABLE,
-    GetFMUstate => NOT_FATAL,
-    SetFMUstate => NOT_FATAL,
-    FreeFMUstate => NOT_FATAL,
-    SerializedFMUstateSize => NOT_FATAL,
-    SerializeFMUstate => NOT_FATAL,
-    DeSerializeFMUstate => NOT_FATAL,
-    GetDirectionalDerivative => GETTABLE,
-    GetRealOutputDerivatives => AFTER_INIT,
-    CancelStep => NOT_FATAL,
-    SetRealInputDerivatives => SETTABLE,
-    DoStep => STEPPING,
-    GetStatus => AFTER_INIT,
-    GetRealStatus => AFTER_INIT,
-    GetIntegerStatus => AFTER_INIT,
-    GetBooleanStatus => AFTER_INIT,
-    GetStringStatus => AFTER_INIT,
+    SetDebugLogging => NOT_FATAL, BOTH;
+    SetupExperiment => INSTANTIATED, BOTH;
+    EnterInitializationMode => INSTANTIATED, BOTH;
+    ExitInitializationMode => INITIALIZING, BOTH;
+    Terminate => RUNNING, BOTH;
+    Reset => NOT_FATAL, BOTH;
+    GetReal => GETTABLE, BOTH;
+    GetInteger => GETTABLE, BOTH;
+    GetBoolean => GETTABLE, BOTH;
+    GetString => GETTABLE, BOTH;
+    SetReal => SETTABLE, BOTH;
+    SetInteger => SETTABLE, BOTH;
+    SetBoolean => SETTABLE, BOTH;
+    SetString => SETTABLE, BOTH;
+    GetFMUstate => NOT_FATAL, BOTH;
+    SetFMUstate => NOT_FATAL, BOTH;
+    FreeFMUstate => NOT_FATAL, BOTH;
+    SerializedFMUstateSize => NOT_FATAL, BOTH;
+    SerializeFMUstate => NOT_FATAL, BOTH;
+    DeSerializeFMUstate => NOT_FATAL, BOTH;
+    GetDirectionalDerivative => GETTABLE, BOTH;
+    GetRealOutputDerivatives => AFTER_INIT, CS;
+    CancelStep => NOT_FATAL, CS;
+    SetRealInputDerivatives => CS_SETTABLE, CS;
+    DoStep => STEPPING, CS;
+    GetStatus => AFTER_INIT, CS;
+    GetRealStatus => AFTER_INIT, CS;
+    GetIntegerStatus => AFTER_INIT, CS;
+    GetBooleanStatus => AFTER_INIT, CS;
+    GetStringStatus => AFTER_INIT, CS;
+    EnterEventMode => EVENT_OR_CONTINUOUS, ME;
+    NewDiscreteStates => EVENT, ME;
+    EnterContinuousTimeMode => EVENT, ME;
+    CompletedIntegratorStep => CONTINUOUS, ME;
+    SetTime => EVENT_OR_CONTINUOUS, ME;
+    SetContinuousStates => CONTINUOUS, ME;
+    GetEventIndicators => STATES_READABLE, ME;
+    GetContinuousStates => STATES_READABLE, ME;
+    GetDerivatives => DERIVATIVES_READABLE, ME;
+    GetNominalsOfContinuousStates => NOMINALS_READABLE, ME;
 }
 
 #[cfg(test)]
@@ -122,5 +210,33 @@ mod tests {
             assert!(!f.allowed().contains(&Phase::Fatal), "{f:?}");
         }
         assert!(Function::DoStep.allowed() == [Phase::StepComplete]);
+    }
+
+    #[test]
+    fn each_interface_keeps_to_its_functions_and_states() {
+        // A function of one interface is never allowed in a state only the other reaches.
+        for f in [
+            Function::DoStep,
+            Function::GetRealStatus,
+            Function::SetRealInputDerivatives,
+            Function::NewDiscreteStates,
+            Function::GetDerivatives,
+            Function::SetTime,
+        ] {
+            let only = f.interface().expect("an interface's own function");
+            for p in f.allowed() {
+                assert!(
+                    p.interface().is_none_or(|i| i == only),
+                    "{f:?} allowed in {p:?}"
+                );
+            }
+        }
+        assert_eq!(Function::DoStep.interface(), Some(Interface::CoSimulation));
+        assert_eq!(
+            Function::GetNominalsOfContinuousStates.interface(),
+            Some(Interface::ModelExchange)
+        );
+        assert!(Function::Terminate.allowed().contains(&Phase::EventMode));
+        assert!(Function::Terminate.allowed().contains(&Phase::StepComplete));
     }
 }

@@ -125,6 +125,13 @@ pub struct Description {
     pub variables: &'static [Variable],
     /// The LogCategories, in document order.
     pub log_categories: &'static [&'static str],
+    /// Whether the description declares `<ModelExchange>` (under the same model identifier:
+    /// one binary serves both interfaces).
+    pub model_exchange: bool,
+    /// The number of continuous states (the model structure's `<Derivatives>`).
+    pub continuous_states: usize,
+    /// `numberOfEventIndicators`.
+    pub event_indicators: usize,
 }
 
 /// The variable with value reference `vr` in `table`, if there is one.
@@ -164,8 +171,10 @@ pub fn lookup(table: &'static [Variable], vr: u32, ty: Type) -> Outcome<&'static
     Ok(v)
 }
 
-/// The table entry of `vr` if it may be set in `phase` (FMI 2.0 §4.2.4: parameters and inputs
-/// before initialisation ends; afterwards inputs and tunable parameters only).
+/// The table entry of `vr` if it may be set in `phase` (FMI 2.0 §4.2.4 and §3.2.3: parameters
+/// and inputs before initialisation ends; afterwards inputs and tunable parameters only, and
+/// in Model Exchange's continuous-time mode continuous inputs only, the rest changing at
+/// events).
 pub fn settable(
     table: &'static [Variable],
     phase: Phase,
@@ -173,6 +182,17 @@ pub fn settable(
     ty: Type,
 ) -> Outcome<&'static Variable> {
     let v = lookup(table, vr, ty)?;
+    if phase == Phase::ContinuousTimeMode
+        && !(v.causality == Causality::Input && v.variability == Variability::Continuous)
+    {
+        return refuse(format!(
+            "{} is a {:?} {:?} variable: in continuous-time mode only continuous inputs may \
+             be set (call fmi2EnterEventMode first)",
+            v.describe(),
+            v.variability,
+            v.causality
+        ));
+    }
     match v.causality {
         Causality::Input => Ok(v),
         Causality::Parameter => match (phase, v.variability) {

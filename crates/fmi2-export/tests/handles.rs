@@ -28,6 +28,9 @@ impl Model for Clock {
         model_identifier: "Clock",
         variables: &[],
         log_categories: &["logStatusError", "logAll"],
+        model_exchange: false,
+        continuous_states: 0,
+        event_indicators: 0,
     };
     const STATE_MAGIC: [u8; 8] = *b"CLOCKSTA";
     const STATE_FORMAT_VERSION: u32 = 1;

@@ -166,6 +166,9 @@ impl Model for Integrator {
             "logStatusFatal",
             "logAll",
         ],
+        model_exchange: false,
+        continuous_states: 0,
+        event_indicators: 0,
     };
     const STATE_MAGIC: [u8; 8] = *b"INTGSTAT";
     const STATE_FORMAT_VERSION: u32 = 7;

@@ -110,6 +110,9 @@ const DESCRIPTION: Description = Description {
     model_identifier: "Clamp",
     variables: VARIABLES,
     log_categories: &["logStatusError"],
+    model_exchange: false,
+    continuous_states: 0,
+    event_indicators: 0,
 };
 
 /// The parameters as set.

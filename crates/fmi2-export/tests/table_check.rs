@@ -46,6 +46,9 @@ const DESCRIPTION: Description = Description {
     model_identifier: "Checked",
     variables: VARIABLES,
     log_categories: &[],
+    model_exchange: false,
+    continuous_states: 0,
+    event_indicators: 0,
 };
 
 /// Parameters of both models.

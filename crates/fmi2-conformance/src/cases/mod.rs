@@ -6,6 +6,7 @@
 //! [`CASES`] lists them for a runner; `tests/every_fmu.rs` runs each on every discovered FMU.
 
 pub mod access;
+pub mod exchange;
 pub mod phase;
 pub mod state;
 pub mod threads;
@@ -37,6 +38,23 @@ pub const CASES: &[Case] = &[
     ("refused_state_bytes", state::refused_bytes),
     ("state_handles", state::handles),
     ("threads", threads::eight_instances_on_four_threads),
+    (
+        "instantiate_model_exchange",
+        exchange::instantiate_model_exchange,
+    ),
+    (
+        "model_exchange_calls_in_the_wrong_phase",
+        exchange::model_exchange_calls_in_the_wrong_phase,
+    ),
+    (
+        "model_exchange_bad_sizes",
+        exchange::model_exchange_bad_sizes,
+    ),
+    (
+        "model_exchange_null_pointers_and_non_finite_values",
+        exchange::model_exchange_null_pointers_and_non_finite_values,
+    ),
+    ("model_exchange_states", exchange::model_exchange_states),
 ];
 
 /// Drives `f` from step `n0` for `count` steps of the description's step size, every Real

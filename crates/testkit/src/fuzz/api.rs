@@ -297,6 +297,9 @@ pub struct Description {
     pub log_categories: &'static [&'static str],
     /// The serialized state's first 12 bytes: its 8-byte magic and format version (u32 LE).
     pub state_prefix: [u8; 12],
+    /// Whether the description declares Model Exchange (fmi2Instantiate must then accept
+    /// fmi2ModelExchange).
+    pub model_exchange: bool,
 }
 
 /// `v`, kept for the rest of the process (descriptions are made a few times per process).
@@ -317,6 +320,7 @@ impl Description {
             variables: leak(M::VARIABLES.iter().map(Var::from).collect()),
             log_categories: M::LOG_CATEGORIES,
             state_prefix,
+            model_exchange: M::DESCRIPTION.model_exchange,
         }
     }
 
@@ -376,6 +380,7 @@ impl Description {
             variables: leak(variables),
             log_categories: leak(md.log_categories.into_iter().map(|c| text(c.0)).collect()),
             state_prefix: [0; 12],
+            model_exchange: md.has_model_exchange,
         })
     }
 }

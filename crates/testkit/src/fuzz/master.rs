@@ -144,7 +144,9 @@ impl Master {
                 logging_on as fmi2Boolean,
             )
         };
-        let should_work = arguments == InstanceArguments::Valid;
+        let should_work = arguments == InstanceArguments::Valid
+            || (arguments == InstanceArguments::ModelExchange
+                && self.fmu.description.model_exchange);
         if c.is_null() {
             recorder::forget(&name);
             // Counted on this thread: with a NULL name the FMU logs under a name of its own.
@@ -156,6 +158,13 @@ impl Master {
             if should_work {
                 fail("fmi2Instantiate refused valid arguments".into());
             }
+            return false;
+        }
+        if arguments == InstanceArguments::ModelExchange && self.fmu.description.model_exchange {
+            // Accepted, as it must be; the harness drives Co-Simulation instances only.
+            // SAFETY: the instance just made.
+            unsafe { (self.api().free_instance)(c) };
+            recorder::forget(&name);
             return false;
         }
         if !should_work {

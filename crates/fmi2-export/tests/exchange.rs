@@ -1,0 +1,360 @@
+//! The glue's Model Exchange without the plant: a one-state decay FMU, x' = −a·x + u with
+//! x(0) = x0, exported by `export_fmi2!` in this test binary and driven through its C
+//! functions by the shared in-process master. It declares one continuous state (x), one event
+//! indicator (x − 1/2) and a time event every `period` s, where a discrete update counts
+//! `ticks`; in Co-Simulation it steps x exactly. Covered: the mode machine, sizes, NULLs and
+//! non-finite values refused with messages, nominals, states round trips, time events (and
+//! extra events that must not tick), the indicator's sign change, and the solution itself
+//! against its closed form.
+
+use fmi2_conformance::{in_process_functions, Fmu, Functions, ERROR, OK};
+use fmi2_export::fmi_sys::fmi2::*;
+use fmi2_export::{
+    export_fmi2, Causality, Context, Description, EventUpdate, Field, Fields, Model, Outcome,
+    Snapshot, Start, Type, Variability, Variable,
+};
+use serde::{Deserialize, Serialize};
+
+const GUID: &str = "{00000000-0000-0000-0000-0000000000de}";
+
+mod vr {
+    pub const U: u32 = 1;
+    pub const X: u32 = 2;
+    pub const A: u32 = 3;
+    pub const X0: u32 = 4;
+    pub const TICKS: u32 = 5;
+    pub const PERIOD: u32 = 6;
+}
+
+const fn var(name: &'static str, vr: u32, causality: Causality, v: Variability) -> Variable {
+    Variable {
+        name,
+        vr,
+        ty: Type::Real,
+        causality,
+        variability: v,
+        start: match causality {
+            Causality::Output => Start::None,
+            _ => Start::Real(1.0),
+        },
+        min: None,
+        max: None,
+    }
+}
+
+const VARIABLES: &[Variable] = &[
+    var("u", vr::U, Causality::Input, Variability::Continuous),
+    var("x", vr::X, Causality::Output, Variability::Continuous),
+    var("a", vr::A, Causality::Parameter, Variability::Tunable),
+    var("x0", vr::X0, Causality::Parameter, Variability::Fixed),
+    var("ticks", vr::TICKS, Causality::Output, Variability::Discrete),
+    var(
+        "period",
+        vr::PERIOD,
+        Causality::Parameter,
+        Variability::Fixed,
+    ),
+];
+
+/// Parameters as set.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct Params {
+    a: f64,
+    x0: f64,
+    period: f64,
+}
+
+/// The whole model, also its FMU state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct DecayState {
+    params: Params,
+    u: f64,
+    x: f64,
+    ticks: f64,
+}
+
+#[derive(Clone, Debug)]
+struct Decay(DecayState);
+
+impl Default for Decay {
+    fn default() -> Self {
+        Decay(DecayState {
+            params: Params {
+                a: 1.0,
+                x0: 1.0,
+                period: 1.0,
+            },
+            u: 1.0,
+            x: 1.0,
+            ticks: 0.0,
+        })
+    }
+}
+
+/// The outputs: x and ticks.
+type Outputs = (f64, f64);
+
+/// The field of one of the model's variables.
+type DecayField = Field<Params, f64, Outputs, Decay>;
+
+const FIELDS: &[(u32, DecayField)] = &[
+    (
+        vr::U,
+        Field::Input {
+            value: |u| u,
+            rate: None,
+        },
+    ),
+    (vr::X, Field::Output(|y| y.0)),
+    (vr::A, Field::Real(|p| &mut p.a)),
+    (vr::X0, Field::Real(|p| &mut p.x0)),
+    (vr::TICKS, Field::Output(|y| y.1)),
+    (vr::PERIOD, Field::Real(|p| &mut p.period)),
+];
+
+impl Decay {
+    /// The time of the next tick after `ticks` ticks.
+    fn next_tick(&self, ctx: &Context) -> f64 {
+        ctx.start_time() + (self.0.ticks + 1.0) * self.0.params.period
+    }
+}
+
+impl Model for Decay {
+    const DESCRIPTION: Description = Description {
+        guid: GUID,
+        model_identifier: "Decay",
+        variables: VARIABLES,
+        log_categories: &["logEvents", "logStatusError"],
+        model_exchange: true,
+        continuous_states: 1,
+        event_indicators: 1,
+    };
+    const STATE_MAGIC: [u8; 8] = *b"DECAYSTA";
+    const STATE_FORMAT_VERSION: u32 = 1;
+    const FIELDS: Fields<Self> = FIELDS;
+    type Parameters = Params;
+    type Inputs = f64;
+    type Outputs = Outputs;
+    type Snapshot = DecayState;
+
+    fn parameters(&mut self) -> &mut Params {
+        &mut self.0.params
+    }
+
+    fn inputs(&mut self) -> &mut f64 {
+        &mut self.0.u
+    }
+
+    fn outputs(&mut self, _: &Context) -> Outcome<Outputs> {
+        Ok((self.0.x, self.0.ticks))
+    }
+
+    fn exit_initialization(&mut self, _: &Context) -> Outcome {
+        self.0.x = self.0.params.x0;
+        Ok(())
+    }
+
+    fn do_step(&mut self, _: &Context, _t: f64, h: f64) -> Outcome {
+        let s = &mut self.0;
+        let rest = s.u / s.params.a;
+        s.x = rest + (s.x - rest) * (-s.params.a * h).exp();
+        Ok(())
+    }
+
+    fn snapshot(&self, _: &Context) -> DecayState {
+        self.0.clone()
+    }
+
+    fn restore(&mut self, _: &Context, s: &Snapshot<DecayState>) -> Outcome {
+        self.0 = s.model.clone();
+        Ok(())
+    }
+
+    fn continuous_states(&mut self, _: &Context, x: &mut [f64]) -> Outcome {
+        x[0] = self.0.x;
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, _: &Context, x: &[f64]) -> Outcome {
+        self.0.x = x[0];
+        Ok(())
+    }
+
+    fn nominals(&mut self, _: &Context, nominal: &mut [f64]) -> Outcome {
+        nominal[0] = 2.0;
+        Ok(())
+    }
+
+    fn derivatives(&mut self, _: &Context, dx: &mut [f64]) -> Outcome {
+        dx[0] = -self.0.params.a * self.0.x + self.0.u;
+        Ok(())
+    }
+
+    fn event_indicators(&mut self, _: &Context, z: &mut [f64]) -> Outcome {
+        z[0] = self.0.x - 0.5;
+        Ok(())
+    }
+
+    fn update_discrete_states(&mut self, ctx: &Context) -> Outcome<EventUpdate> {
+        // Tick only when the tick is due: the master may make events of its own.
+        let due = self.next_tick(ctx);
+        if ctx.time() >= due - 1e-12 * due.abs().max(1.0) {
+            self.0.ticks += 1.0;
+        }
+        Ok(EventUpdate {
+            next_time_event: Some(self.next_tick(ctx)),
+            ..EventUpdate::default()
+        })
+    }
+}
+
+export_fmi2!(Decay);
+
+static FUNCTIONS: Functions = in_process_functions!();
+
+/// A Model Exchange instance of the decay model, logging on.
+fn me(prefix: &str) -> Fmu {
+    Fmu::try_instantiate_as(
+        &FUNCTIONS,
+        fmi2Type_fmi2ModelExchange,
+        prefix,
+        GUID,
+        c"",
+        true,
+    )
+    .unwrap_or_else(|log| panic!("{log:?}"))
+}
+
+#[test]
+fn euler_through_the_interface_meets_the_closed_form_and_ticks_at_time_events() {
+    let f = me("euler");
+    assert_eq!(f.initialise(&[(vr::A, 2.0), (vr::PERIOD, 0.25)]), OK);
+    // u = 0: x = x0 e^(−2t); explicit Euler at h has a global error below h·a²·x0·t/2.
+    let h = 1e-4;
+    let rows = f.run_me(1, 1.0, h, &[vr::X, vr::TICKS], &|_| vec![(vr::U, 0.0)]);
+    let exact = (-2.0f64).exp();
+    let last = rows.last().unwrap();
+    assert!(
+        (last[0] - exact).abs() < h * 4.0 / 2.0,
+        "x(1) = {}, exact {exact}",
+        last[0]
+    );
+    // Ticks at 0.25, 0.5, 0.75 and 1: four time events.
+    assert_eq!(last[1], 4.0, "{}", f.log());
+    assert_eq!(rows[2499][1], 0.0, "no tick before 0.25");
+    assert_eq!(rows[2500][1], 1.0, "the tick at 0.25 is seen at 0.25");
+}
+
+#[test]
+fn an_event_the_master_makes_between_ticks_changes_no_discrete_state() {
+    let f = me("extra");
+    assert_eq!(f.initialise(&[(vr::PERIOD, 0.25)]), OK);
+    assert_eq!(
+        f.event_iteration(),
+        Some(0.25),
+        "the first tick is announced"
+    );
+    assert_eq!(f.enter_continuous_time_mode(), OK);
+    assert_eq!(f.set_time(0.1), OK);
+    assert_eq!(f.enter_event_mode(), OK);
+    assert_eq!(f.event_iteration(), Some(0.25), "{}", f.log());
+    assert_eq!(f.get_real(vr::TICKS), 0.0);
+}
+
+#[test]
+fn the_indicator_and_derivative_follow_the_states_the_master_sets() {
+    let f = me("indicator");
+    assert_eq!(f.initialise(&[(vr::A, 3.0)]), OK);
+    f.event_iteration();
+    assert_eq!(f.enter_continuous_time_mode(), OK);
+    assert_eq!(f.set_real(vr::U, 0.5), OK, "a continuous input");
+    for x in [0.2, 0.9] {
+        assert_eq!(f.set_continuous_states(&[x]), OK);
+        assert_eq!(f.continuous_states(1), (OK, vec![x]));
+        assert_eq!(f.event_indicators(1), (OK, vec![x - 0.5]));
+        assert_eq!(f.derivatives(1), (OK, vec![-3.0 * x + 0.5]));
+        assert_eq!(f.get_real(vr::X), x);
+    }
+    assert_eq!(f.nominals(1), (OK, vec![2.0]));
+}
+
+#[test]
+fn sizes_nulls_non_finite_values_and_modes_are_refused_with_messages() {
+    let f = me("refused");
+    f.expect_error(f.derivatives(1).0, &["fmi2GetDerivatives", "Instantiated"]);
+    assert_eq!(
+        f.nominals(1),
+        (OK, vec![2.0]),
+        "nominals before initialisation"
+    );
+    f.init();
+    f.expect_error(
+        f.set_continuous_states(&[1.0]),
+        &["fmi2SetContinuousStates", "EventMode"],
+    );
+    f.event_iteration();
+    assert_eq!(f.enter_continuous_time_mode(), OK);
+    f.expect_error(
+        f.derivatives(2).0,
+        &["fmi2GetDerivatives", "nx = 2", "1 continuous"],
+    );
+    f.expect_error(
+        f.event_indicators(0).0,
+        &["fmi2GetEventIndicators", "ni = 0"],
+    );
+    f.expect_error(f.set_continuous_states(&[f64::NAN]), &["x[0] = NaN"]);
+    f.expect_error(f.set_time(f64::INFINITY), &["fmi2SetTime", "inf"]);
+    // A tunable parameter changes at events, not in continuous-time mode.
+    f.expect_error(
+        f.set_real(vr::A, 2.0),
+        &["a (vr 3)", "continuous-time mode"],
+    );
+    unsafe {
+        f.expect_error(
+            fmi2GetDerivatives(f.c, std::ptr::null_mut(), 1),
+            &["derivatives[] is NULL"],
+        );
+    }
+    f.expect_error(f.step(0.0, 0.1), &["fmi2DoStep", "CoSimulation function"]);
+    assert_eq!(f.enter_event_mode(), OK);
+    assert_eq!(
+        f.set_real(vr::A, 2.0),
+        OK,
+        "a tunable parameter at an event"
+    );
+}
+
+#[test]
+fn a_state_restores_the_continuous_state_and_is_refused_by_the_other_interface() {
+    let f = me("state");
+    f.init();
+    f.event_iteration();
+    assert_eq!(f.enter_continuous_time_mode(), OK);
+    assert_eq!(f.set_continuous_states(&[0.7]), OK);
+    let s = f.get_state();
+    assert_eq!(f.set_continuous_states(&[0.1]), OK);
+    assert_eq!(f.set_state(s), OK);
+    assert_eq!(f.continuous_states(1), (OK, vec![0.7]));
+    let bytes = f.serialize(s);
+    f.free_state(s);
+    let cs = Fmu::instantiate(&FUNCTIONS, GUID, "cs-state");
+    let (st, from_bytes) = cs.deserialize(&bytes);
+    assert_eq!(st, OK);
+    cs.expect_error(
+        cs.set_state(from_bytes),
+        &["ContinuousTimeMode", "CoSimulation"],
+    );
+    cs.free_state(from_bytes);
+}
+
+#[test]
+fn co_simulation_is_unchanged_and_refuses_model_exchange_calls() {
+    let cs = Fmu::instantiate(&FUNCTIONS, GUID, "cs");
+    cs.init();
+    assert_eq!(cs.step(0.0, 0.5), OK);
+    // u = 1, a = 1, x0 = 1: x stays at its rest value 1.
+    assert_eq!(cs.get_real(vr::X), 1.0);
+    cs.expect_error(cs.derivatives(1).0, &["ModelExchange function"]);
+    let (st, _) = cs.new_discrete_states();
+    assert_eq!(st, ERROR);
+}
