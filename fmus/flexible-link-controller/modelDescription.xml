@@ -4,12 +4,21 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleLinkController"
-  guid="{079b2fa2-6f59-f17f-4ae8-3a372d7cc9ce}"
-  description="Sampled-data vibration controller for the flexible link: reads the gauge strain and puts out the piezo actuator voltage by one of three laws (P, band-limited strain rate, positive position feedback), sampled every sample_period and clamped to [voltage_min, voltage_max]. A communication step must be a whole multiple of sample_period (it runs that many samples, the strain input held); any other step is refused with fmi2Error."
+  guid="{804557fa-30d5-9cc4-98f6-9d31885fddbd}"
+  description="Sampled-data vibration controller for the flexible link: reads the gauge strain and puts out the piezo actuator voltage by one of three laws (P, band-limited strain rate, positive position feedback), sampled every sample_period and clamped to [voltage_min, voltage_max]. A communication step must be a whole multiple of sample_period (it runs that many samples, the strain input held); any other step is refused with fmi2Error. In Model Exchange each sample is a time event, every sample_period from the start time."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
+  <ModelExchange
+    modelIdentifier="FlexibleLinkController"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
   <CoSimulation
     modelIdentifier="FlexibleLinkController"
     needsExecutionTool="false"
@@ -98,7 +107,7 @@
       <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="sample_period" valueReference="14" description="The controller's sample period; every communication step must be a whole multiple of it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sample_period" valueReference="14" description="The controller's sample period; every communication step must be a whole multiple of it (in Model Exchange each sample is a time event)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001" min="0"/>
     </ScalarVariable>
   </ModelVariables>

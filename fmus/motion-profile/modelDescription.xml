@@ -4,12 +4,21 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MotionProfile"
-  guid="{dc303ce6-1ed8-f8fd-fd34-7c9aad0af013}"
-  description="Rest-to-rest motor-angle profile (cycloidal, bang-bang or trapezoidal velocity) of angle in duration from start_time. motor_acceleration at a communication point t is the mean of the profile's acceleration over [t, t + communication_step], so a plant that holds it over a step of that length reaches the profile's motor speed exactly."
+  guid="{43b068e4-8c39-9a87-1ef3-ae11a4a8c2a6}"
+  description="Rest-to-rest motor-angle profile (cycloidal, bang-bang or trapezoidal velocity) of angle in duration from start_time. motor_acceleration at a communication point t is the mean of the profile's acceleration over [t, t + communication_step], so a plant that holds it over a step of that length reaches the profile's motor speed exactly. In Model Exchange motor_acceleration is the profile's acceleration at t, and the profile's corners are time events."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
+  <ModelExchange
+    modelIdentifier="MotionProfile"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
   <CoSimulation
     modelIdentifier="MotionProfile"
     needsExecutionTool="false"
@@ -40,15 +49,15 @@
   <DefaultExperiment startTime="0" stopTime="5" stepSize="0.001"/>
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="motor_acceleration" valueReference="0" description="Mean motor angular acceleration over [t, t + communication_step] from the communication point t" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor_acceleration" valueReference="0" description="Co-Simulation: mean motor angular acceleration over [t, t + communication_step] from the communication point t; Model Exchange: the motor angular acceleration at t" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 2 -->
-    <ScalarVariable name="motor_speed" valueReference="1" description="Motor angular speed at the communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor_speed" valueReference="1" description="Motor angular speed at t" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 3 -->
-    <ScalarVariable name="motor_angle" valueReference="2" description="Motor angle at the communication point (0 before the move, angle after it)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor_angle" valueReference="2" description="Motor angle at t (0 before the move, angle after it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 4 -->

@@ -4,15 +4,23 @@
 //! (direct feedthrough, [`Controller::preview`]); fmi2DoStep over h runs the h/T samples of the
 //! step with that strain held and refuses a step that is not a whole multiple of T.
 //!
+//! In Model Exchange the samples are time events, one every T, and the output is the voltage
+//! held between them ([`exchange`]).
+//!
 //! The glue gets and sets every variable through [`FIELDS`], checked against the description
 //! (declared min/max included); [`ControllerParameters::validate`] makes the checks that
 //! involve several parameters, at fmi2ExitInitializationMode.
 
-use fmi2_export::{fail, refuse, Context, Description, Field, Fields, Model, Outcome, Snapshot};
+use fmi2_export::{
+    fail, refuse, Context, Description, EventUpdate, Field, Fields, Interface, Model, Outcome,
+    Snapshot,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::description::vr;
 use crate::law::{ControlError, Controller, ControllerParameters, ControllerState, Law};
+
+pub mod exchange;
 
 /// The model's part of an FMU state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -107,8 +115,11 @@ impl Model for ControllerFmu {
 
     /// The output now: the built controller's preview, or before initialisation ends that of a
     /// controller built from the parameters as set.
-    fn outputs(&mut self, _: &Context) -> Outcome<f64> {
+    fn outputs(&mut self, ctx: &Context) -> Outcome<f64> {
         let preview = match &self.controller {
+            Some(c) if ctx.interface() == Interface::ModelExchange => {
+                exchange::output(ctx, c, self.strain)
+            }
             Some(c) => c.preview(self.strain),
             None => Controller::new(&self.params).and_then(|c| c.preview(self.strain)),
         };
@@ -131,6 +142,18 @@ impl Model for ControllerFmu {
             Err(e @ ControlError::StepNotMultiple { .. }) => refuse(message(e)),
             Err(e) => fail(message(e)),
         }
+    }
+
+    /// The samples due now, then the next sample's time.
+    fn update_discrete_states(&mut self, ctx: &Context) -> Outcome<EventUpdate> {
+        let Some(c) = &mut self.controller else {
+            return fail("the controller was not built (initialisation did not end)");
+        };
+        let next = exchange::update(ctx, c, self.strain).or_else(|e| fail(message(e)))?;
+        Ok(EventUpdate {
+            next_time_event: Some(next),
+            ..EventUpdate::default()
+        })
     }
 
     fn snapshot(&self, _: &Context) -> ControllerSnapshot {

@@ -6,17 +6,23 @@
 //! exactly the mean θ̈ of the step it is taking and reaches θ̇(t + h) exactly. The profile has
 //! no state but time, which the glue keeps.
 //!
+//! In Model Exchange motor_acceleration is θ̈(t) itself (the master integrates), and the
+//! profile's corners are time events ([`exchange`]).
+//!
 //! The glue gets and sets every variable through [`FIELDS`], checked against the description
 //! (declared min/max included); [`MotionParameters::build`] makes the checks that involve
 //! several parameters, at fmi2ExitInitializationMode.
 
 use fmi2_export::{
-    refuse, Category, Context, Description, Field, Fields, Model, Outcome, Snapshot,
+    refuse, Category, Context, Description, EventUpdate, Field, Fields, Interface, Model, Outcome,
+    Snapshot,
 };
 use serde::{Deserialize, Serialize};
 
 use crate::description::vr;
 use crate::profile::{Profile, Shape};
+
+pub mod exchange;
 
 /// The parameters, as set; also the model's part of an FMU state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -71,7 +77,8 @@ impl MotionParameters {
 /// The outputs at the FMU's time t.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MotionOutputs {
-    /// The mean θ̈ over [t, t + communication_step] [rad/s²].
+    /// The mean θ̈ over [t, t + communication_step] (Co-Simulation), θ̈(t) (Model Exchange)
+    /// [rad/s²].
     pub motor_acceleration: f64,
     /// θ̇(t) [rad/s].
     pub motor_speed: f64,
@@ -145,8 +152,18 @@ impl Model for MotionFmu {
     fn outputs(&mut self, ctx: &Context) -> Outcome<MotionOutputs> {
         let profile = self.profile()?;
         let t = ctx.time();
+        let motor_acceleration = match ctx.interface() {
+            Interface::CoSimulation => {
+                profile.average_acceleration(t, self.params.communication_step)
+            }
+            // Between events the value before a jump; at the event the value after it.
+            Interface::ModelExchange if ctx.phase() == fmi2_export::Phase::ContinuousTimeMode => {
+                exchange::acceleration_before_events(&profile, t)
+            }
+            Interface::ModelExchange => profile.acceleration_at(t),
+        };
         Ok(MotionOutputs {
-            motor_acceleration: profile.average_acceleration(t, self.params.communication_step),
+            motor_acceleration,
             motor_speed: profile.speed_at(t),
             motor_angle: profile.angle_at(t),
         })
@@ -192,6 +209,14 @@ impl Model for MotionFmu {
             warned: false,
         };
         Ok(())
+    }
+
+    /// No discrete state: the update only announces the next corner.
+    fn update_discrete_states(&mut self, ctx: &Context) -> Outcome<EventUpdate> {
+        Ok(EventUpdate {
+            next_time_event: exchange::next_corner(&self.profile()?, ctx.time()),
+            ..EventUpdate::default()
+        })
     }
 
     fn check_snapshot(s: &Snapshot<MotionParameters>) -> Outcome {
