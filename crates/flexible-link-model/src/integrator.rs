@@ -22,6 +22,8 @@ use super::propagator::{Propagator, PropagatorFit};
 use super::recent::Recent;
 use super::state::LinkState;
 
+mod rates;
+
 /// The excitation over one interval [0, h].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Excitation {
