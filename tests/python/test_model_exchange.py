@@ -6,12 +6,15 @@ The independent truth of an agreement is the other interface: fmpy integrates an
 events of the Model Exchange run itself, while the Co-Simulation run steps inside the FMU.
 """
 
+import re
+
 import fmpy
 import numpy as np
 import pytest
 from fmpy.fmi2 import FMU2Model
 from fmpy.validation import validate_fmu
 
+from conftest import REPO
 from test_every_fmu import MODELS, packed  # noqa: F401 (packed is a fixture)
 
 H = 1e-3
@@ -75,3 +78,16 @@ def test_controller_model_exchange_samples_as_co_simulation_does(packed, law):
     peak = np.max(np.abs(v_cs))
     assert peak > 0
     assert np.max(np.abs(v_me - v_cs)) <= 1e-12 * peak
+
+
+def test_the_readme_model_exchange_example_runs(packed, monkeypatch, capsys):
+    """The README's Model Exchange snippet, as a user copies it, prints a gap at rounding level
+    (a profile whose interfaces disagreed, say by a step, would print the jump of theta'')."""
+    readme = (REPO / "README.md").read_text()
+    [code] = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "ModelExchange" in b]
+    code = code.replace("target/fmu/MotionProfile.fmu", str(packed["MotionProfile"]))
+    monkeypatch.chdir(REPO)
+    exec(compile(code, "README.md", "exec"), {})
+    m = re.search(r"Model Exchange vs Co-Simulation: (\S+) rad/s2", capsys.readouterr().out)
+    assert m
+    assert float(m.group(1)) < 1e-7
