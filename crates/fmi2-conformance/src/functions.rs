@@ -1,8 +1,7 @@
 //! The table of an FMU's FMI 2.0 functions (common, Co-Simulation, Model Exchange) the master
-//! calls through: filled
-//! either from an FMU crate's exports linked into the test ([`in_process_functions!`]) or from
-//! the shared library of its packed archive ([`Functions::from_binding`]), so the one master
-//! drives both the same way.
+//! calls through: filled either from an FMU crate's exports linked into the test
+//! ([`in_process_functions!`]) or from the shared library of its packed archive
+//! ([`Functions::from_binding`]), so the one master drives both the same way.
 
 use fmi_sys::fmi2::*;
 
