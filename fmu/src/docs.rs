@@ -83,6 +83,15 @@ fn html_row(out: &mut String, v: &Variable) {
     );
 }
 
+/// The interfaces the description declares, as the page names them.
+fn interfaces(md: &ModelDescription) -> &'static str {
+    if md.has_model_exchange {
+        "Co-Simulation and Model Exchange"
+    } else {
+        "Co-Simulation"
+    }
+}
+
 /// The whole `documentation/index.html`: `overview` (an HTML fragment the package supplies)
 /// after the description's own text.
 pub fn index_html(md: &ModelDescription, overview: Option<&str>) -> String {
@@ -98,7 +107,7 @@ pub fn index_html(md: &ModelDescription, overview: Option<&str>) -> String {
 <html lang="en">
 <head>
 <meta charset="utf-8">
-<title>{t} — FMI 2.0 Co-Simulation FMU</title>
+<title>{t} — FMI 2.0 {kind} FMU</title>
 <style>
 body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; padding: 0 1em; line-height: 1.4; }}
 table {{ border-collapse: collapse; }}
@@ -114,7 +123,8 @@ pre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}
 <p>{d}</p>
 "#,
         t = html_escape(&title),
-        d = html_escape(&md.description)
+        d = html_escape(&md.description),
+        kind = interfaces(md)
     );
     // The package's own overview (`[package.metadata.fmu] overview`), if it has one; otherwise
     // the description's text above says what the FMU is.
@@ -127,7 +137,7 @@ pre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}
         let _ = writeln!(h, "<tr><th>{}</th><td>{}</td></tr>", k, html_escape(v));
     };
     row("FMI version", &md.fmi_version);
-    row("Type", "Co-Simulation");
+    row("Type", interfaces(md));
     row("modelIdentifier", opt(&md.cs_model_identifier));
     row("GUID", &md.guid);
     if let Some(v) = &md.version {
@@ -248,7 +258,13 @@ mod tests {
         assert!(!h.contains("<h2>What the model is"));
         assert!(index_html(&md, Some("<h2>What the model is</h2>"))
             .contains("<h2>What the model is</h2>"));
-        assert!(h.contains("<title>M&amp;N"));
+        assert!(h.contains("<title>M&amp;N — FMI 2.0 Co-Simulation FMU"));
+        let both = ModelDescription::parse(&MD.replace(
+            "<CoSimulation",
+            "<ModelExchange modelIdentifier=\"M\"/><CoSimulation",
+        ))
+        .unwrap();
+        assert!(index_html(&both, None).contains("<td>Co-Simulation and Model Exchange</td>"));
         assert!(h.contains("desc &lt;b&gt;"));
         assert!(!h.contains("desc <b>"));
         assert!(h.contains("<code>p</code></td><td>2</td><td>parameter</td><td>fixed</td><td>Real</td><td>m</td><td class=\"start\">0.35</td>"));
