@@ -11,7 +11,14 @@ import re
 import fmpy
 import numpy as np
 import pytest
-from fmpy.fmi2 import FMU2Model
+from fmpy import calloc, free
+from fmpy.fmi2 import (
+    FMU2Model,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 from fmpy.validation import validate_fmu
 
 from conftest import REPO
@@ -32,12 +39,24 @@ def test_model_exchange_is_declared_only_where_the_fmu_serves_it(packed, model, 
     if md.modelExchange is not None:
         assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier
         return
-    # fmpy would refuse from the description alone: ask the binary itself.
+    # fmpy would refuse from the description alone: ask the binary itself. The callbacks are
+    # the test's own and live through the call (fmpy's default ones format through a native
+    # proxy that remembers the last logger any test registered, maybe one already freed).
     unzipped = fmpy.extract(str(path), str(tmp_path / "fmu"))
     fmu = FMU2Model(guid=md.guid, unzipDirectory=unzipped,
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="me")
+    messages = []
+
+    def log(_env, _instance, _status, _category, message):
+        messages.append(message.decode())
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(log)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
     with pytest.raises(Exception):
-        fmu.instantiate()
+        fmu.instantiate(callbacks=callbacks)
+    assert any("fmi2ModelExchange" in m and "Co-Simulation only" in m for m in messages), messages
 
 
 def test_the_motion_profile_and_the_controller_declare_model_exchange(packed):
