@@ -3,6 +3,7 @@
 //! between samples takes no sample, and for every law the voltages are Co-Simulation's (and
 //! the library controller's) sample for sample when the strain is set at each sample instant.
 
+use control_laws::{Controller, ControllerParameters, Law};
 use flexible_link_controller::description::{vr, GUID};
 use flexible_link_controller::*;
 use fmi2_conformance::{in_process_functions, Fmu, Functions, OK};
