@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleLinkPiezo"
-  guid="{3db50699-4662-19da-5e1e-3bee3500d804}"
+  guid="{e8f04211-82d9-741b-b4d6-ca7d7cb36e49}"
   description="Finite-element model of a horizontal flexible link on a servo motor, with a piezoelectric actuator near the root and a strain gauge (IMECS 2014 paper, Table I). Input the motor's angular acceleration and the actuator voltage; output the gauge strain."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -37,6 +37,7 @@
     <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -213,6 +214,22 @@
     <ScalarVariable name="actuator_stiffness" valueReference="301" description="Model II: the actuator element's bending stiffness is the link's plus the patch's own EI (false: the link's alone; the patch's mass is added either way)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="hub_torque" valueReference="15" description="Torque about the motor axis that the shaft applies to the clamp part, the link and the actuator to impose motor_acceleration, every rotating-frame term of the model kept (docs/MODEL.md, section Hub torque). It depends directly on motor_acceleration (a jump of it meets the inertia link_inertia minus the elastic part's share) and on actuator_voltage: read after fmi2SetReal it uses the values just set; after fmi2DoStep, those of the step just taken at its end (extrapolated with their derivatives)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="motor_torque" valueReference="16" description="Torque the motor must produce: hub_torque plus hub_inertia times motor_acceleration (same time and inputs as hub_torque)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="hub_inertia" valueReference="150" description="Inertia of the motor's rotor and hub about the motor axis (enters motor_torque only)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="link_inertia" valueReference="151" description="Rigid inertia of the clamp part, the link and the actuator about the motor axis, the integral of rho S x^2 over the beam (the torque of a rigid link is link_inertia times motor_acceleration)" causality="calculatedParameter" variability="fixed">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -221,6 +238,8 @@
       <Unknown index="5" dependencies=""/>
       <Unknown index="6" dependencies=""/>
       <Unknown index="7" dependencies="2" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="43" dependencies="1 2" dependenciesKind="dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3" dependencies=""/>
@@ -233,6 +252,9 @@
       <Unknown index="10" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
       <Unknown index="11" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
       <Unknown index="12" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
+      <Unknown index="42" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 36 38 39"/>
+      <Unknown index="43" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 36 38 39 44"/>
+      <Unknown index="45" dependencies="13 16 18 20 21 23 25 26 28 30"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -6,12 +6,12 @@
 
 use fmi2_export::Field;
 
-use crate::model::{GaugeElement, Inputs, Outputs, Parameters, Preset};
-use crate::plant::Plant;
+use crate::model::{GaugeElement, Inputs, Parameters, Preset};
+use crate::plant::{Plant, PlantOutputs};
 use crate::vr;
 
 /// The field of one of the plant's variables.
-pub type PlantField = Field<Parameters, Inputs, Outputs, Plant>;
+pub type PlantField = Field<Parameters, Inputs, PlantOutputs, Plant>;
 
 use Field::{Boolean, Calculated, Choice, Input, Output, Real};
 
@@ -67,11 +67,15 @@ pub const FIELDS: &[(u32, PlantField)] = &[
             rate: Some(|i| &mut i.actuator_voltage_rate),
         },
     ),
-    (vr::STRAIN, Output(|y| y.strain)),
-    (vr::TIP_DEFLECTION, Output(|y| y.tip_deflection)),
-    (vr::MOTOR_ANGLE, Output(|y| y.motor_angle)),
-    (vr::MOTOR_SPEED, Output(|y| y.motor_speed)),
-    (vr::ACTUATOR_MOMENT, Output(|y| y.actuator_moment)),
+    (vr::STRAIN, Output(|y| y.link.strain)),
+    (vr::TIP_DEFLECTION, Output(|y| y.link.tip_deflection)),
+    (vr::MOTOR_ANGLE, Output(|y| y.link.motor_angle)),
+    (vr::MOTOR_SPEED, Output(|y| y.link.motor_speed)),
+    (vr::ACTUATOR_MOMENT, Output(|y| y.link.actuator_moment)),
+    (vr::HUB_TORQUE, Output(|y| y.hub_torque)),
+    (vr::MOTOR_TORQUE, Output(|y| y.motor_torque)),
+    (vr::HUB_INERTIA, Real(|p| &mut p.hub_inertia)),
+    (vr::LINK_INERTIA, Calculated(|m, ctx| m.link_inertia(ctx))),
     (
         vr::NATURAL_FREQUENCY_1,
         Calculated(|m, ctx| m.natural_frequency(ctx, 1)),

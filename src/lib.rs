@@ -16,14 +16,14 @@ pub mod fields;
 pub mod plant;
 
 pub use fmi2_export::{Causality, Description, Start, Type, Variability, Variable};
-pub use plant::{Plant, PlantSnapshot};
+pub use plant::{Plant, PlantOutputs, PlantSnapshot};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 
 /// The first bytes of the plant's serialized FMU states.
 pub const STATE_MAGIC: [u8; 8] = *b"FLPZSTAT";
 /// Bump when [`PlantSnapshot`] changes: older bytes are then refused rather than misread.
-pub const STATE_FORMAT_VERSION: u32 = 2;
+pub const STATE_FORMAT_VERSION: u32 = 3;
 
 /// The plant's FMU states as bytes (the format of `fmi2SerializeFMUstate`).
 pub mod state {

@@ -29,6 +29,18 @@ pub struct Plant {
     softening_warned: bool,
 }
 
+/// What the plant reports: the model's outputs and the torques at the hub, which depend on
+/// the inputs now applied (docs/MODEL.md, section Hub torque).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlantOutputs {
+    /// The model's outputs.
+    pub link: Outputs,
+    /// The torque the shaft applies to the beam [N·m].
+    pub hub_torque: f64,
+    /// hub_torque plus hub_inertia·θ̈ [N·m].
+    pub motor_torque: f64,
+}
+
 /// The plant's part of an FMU state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlantSnapshot {
@@ -67,6 +79,11 @@ impl Plant {
         Ok(f.get(k - 1).copied().unwrap_or(0.0))
     }
 
+    /// link_inertia: J = ∫ρS x² dx of the built model.
+    pub(crate) fn link_inertia(&mut self, ctx: &Context) -> Outcome<f64> {
+        Ok(self.link(ctx)?.link_inertia())
+    }
+
     /// Takes new parameter values: before initialisation ends they are stored (and checked at
     /// fmi2ExitInitializationMode); afterwards the model retunes, refusing what it cannot
     /// honour.
@@ -101,7 +118,7 @@ impl Model for Plant {
     const FIELDS: Fields<Self> = FIELDS;
     type Parameters = Parameters;
     type Inputs = Inputs;
-    type Outputs = Outputs;
+    type Outputs = PlantOutputs;
     type Snapshot = PlantSnapshot;
 
     fn parameters(&mut self) -> &mut Parameters {
@@ -113,9 +130,16 @@ impl Model for Plant {
     }
 
     /// The outputs of the model for the current parameters, built now if need be.
-    fn outputs(&mut self, ctx: &Context) -> Outcome<Outputs> {
-        let voltage = self.inputs.actuator_voltage;
-        Ok(self.link(ctx)?.outputs(voltage))
+    /// The torques use the inputs as they are now: the values last set, or after a step its
+    /// inputs extrapolated to its end.
+    fn outputs(&mut self, ctx: &Context) -> Outcome<PlantOutputs> {
+        let inputs = self.inputs;
+        let link = self.link(ctx)?;
+        Ok(PlantOutputs {
+            link: link.outputs(inputs.actuator_voltage),
+            hub_torque: link.hub_torque(&inputs),
+            motor_torque: link.motor_torque(&inputs),
+        })
     }
 
     /// New parameters first (refused as a whole if the model cannot honour them), then the

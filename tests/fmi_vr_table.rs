@@ -31,7 +31,7 @@ fn get(f: &Fmu, ty: Type, r: u32) -> (i32, Start) {
 #[test]
 fn the_table_is_the_description() {
     // Facts of the XML as the brief states them, checked against the generated table.
-    assert_eq!(VARIABLES.len(), 41);
+    assert_eq!(VARIABLES.len(), 45);
     let find = |name: &str| VARIABLES.iter().find(|v| v.name == name).unwrap();
     assert_eq!(find("strain").causality, Causality::Output);
     assert_eq!(find("motor_acceleration").causality, Causality::Input);
@@ -50,6 +50,13 @@ fn the_table_is_the_description() {
         Start::Real((12.0f64 * 2.75e-12 / 1.95e-5).sqrt())
     );
     assert_eq!(vr::NATURAL_FREQUENCY_3, find("natural_frequency[3]").vr);
+    assert_eq!(find("hub_torque").causality, Causality::Output);
+    assert_eq!(find("motor_torque").causality, Causality::Output);
+    assert_eq!(find("hub_inertia").start, Start::Real(0.0));
+    assert_eq!(
+        find("link_inertia").causality,
+        Causality::CalculatedParameter
+    );
 }
 
 #[test]

@@ -53,6 +53,10 @@ def test_description_has_the_contract(md):
         ("motor_angle", "output", "rad"),
         ("motor_speed", "output", "rad/s"),
         ("actuator_moment", "output", "N.m"),
+        ("hub_torque", "output", "N.m"),
+        ("motor_torque", "output", "N.m"),
+        ("hub_inertia", "parameter", "kg.m2"),
+        ("link_inertia", "calculatedParameter", "kg.m2"),
     ] + [(f, "calculatedParameter", "Hz") for f in FREQS]:
         v = by_name[name]
         assert (v.causality, v.unit) == (causality, unit), name

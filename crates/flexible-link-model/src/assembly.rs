@@ -18,6 +18,9 @@ pub struct Beam {
     pub rotation_load: DVector<f64>,
     /// K_G per unit θ̇²: the centrifugal tension's stiffening (used only when switched on).
     pub geometric_stiffness: DMatrix<f64>,
+    /// J = ∫ ρS x² dx over the whole beam (clamp part, link, patch) [kg·m²]: its rigid
+    /// inertia about the motor axis (docs/MODEL.md, section Hub torque).
+    pub rigid_inertia: f64,
     /// α [s].
     pub stiffness_damping: f64,
     /// β [1/s].
@@ -33,6 +36,7 @@ impl Beam {
         let mut m = DMatrix::zeros(n, n);
         let mut kg = DMatrix::zeros(n, n);
         let mut f = DVector::zeros(n);
+        let mut rigid_inertia = 0.0;
         let elements = mesh.elements();
         // Centrifugal tension per unit θ̇² at each element's outer end: ∫ ρS s ds from there to the tip.
         let mut tension_end = vec![0.0; elements.len()];
@@ -51,6 +55,8 @@ impl Beam {
                 tension_end[e],
             );
             let fe = element::rotation_load(el.mass_per_length, el.x_start, el.length);
+            let (a, b) = (el.x_start, el.x_start + el.length);
+            rigid_inertia += el.mass_per_length * (b * b * b - a * a * a) / 3.0;
             let dofs = mesh.element_dofs(e);
             for (a, da) in dofs.iter().enumerate() {
                 let Some(i) = *da else { continue };
@@ -69,6 +75,7 @@ impl Beam {
             mass: m,
             rotation_load: f,
             geometric_stiffness: kg,
+            rigid_inertia,
             stiffness_damping,
             mass_damping,
         }

@@ -141,6 +141,45 @@ impl ModalIntegrator {
         &self.shapes
     }
 
+    /// Φᵀ f: the modal loads of a unit hub acceleration (the coupling vector in modal
+    /// coordinates; with M = I, fᵀM⁻¹f is its squared norm).
+    pub fn modal_rotation_load(&self) -> &[f64] {
+        &self.rotation_load
+    }
+
+    /// G = Φᵀ K_G Φ when geometric stiffening is on.
+    pub fn coupling(&self) -> Option<&DMatrix<f64>> {
+        self.coupling.as_ref()
+    }
+
+    /// q̈ of the modal equations at `state` under hub acceleration `motor_acceleration` and
+    /// actuator moment `moment`: −θ̈ Φᵀf + m Φᵀb − c q̇ − (ω² − θ̇²) q (− θ̇² G q with
+    /// stiffening), the same equations [`ModalIntegrator::advance`] integrates.
+    pub fn modal_acceleration(
+        &self,
+        state: &LinkState,
+        motor_acceleration: f64,
+        moment: f64,
+    ) -> Vec<f64> {
+        let speed2 = state.motor_speed * state.motor_speed;
+        let stiffening = self
+            .coupling
+            .as_ref()
+            .map(|g| g * DVector::from_column_slice(&state.q) * speed2);
+        (0..self.omega2.len())
+            .map(|i| {
+                let mut a = -motor_acceleration * self.rotation_load[i]
+                    + moment * self.moment_load[i]
+                    - self.damping[i] * state.q_dot[i]
+                    - (self.omega2[i] - speed2) * state.q[i];
+                if let Some(gq) = &stiffening {
+                    a -= gq[i];
+                }
+                a
+            })
+            .collect()
+    }
+
     /// δ = Φ q.
     pub fn to_physical(&self, q: &[f64]) -> Vec<f64> {
         (&self.shapes * DVector::from_column_slice(q))

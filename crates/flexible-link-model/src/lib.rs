@@ -2,12 +2,14 @@
 //!
 //! [`params`] → [`mesh`] → [`assembly`] ([`element`] matrices) → [`modes`] → [`integrator`]
 //! (exact per-mode [`propagator`]s), with the [`actuator`] and [`sensor`] as load and output
-//! vectors; [`link::FlexibleLink`] puts them together. [`newmark`] is the independent check.
+//! vectors; [`link::FlexibleLink`] puts them together and [`hub`] gives the torque on the
+//! shaft. [`newmark`] is the independent check.
 
 pub mod actuator;
 pub mod assembly;
 pub mod calibrate;
 pub mod element;
+pub mod hub;
 pub mod integrator;
 pub mod linear;
 pub mod link;

@@ -6,6 +6,7 @@ use thiserror::Error;
 
 use super::actuator::PiezoPatch;
 use super::assembly::Beam;
+use super::hub;
 use super::integrator::{Excitation, ModalIntegrator};
 use super::mesh::Mesh;
 use super::modes::Modes;
@@ -312,6 +313,40 @@ impl FlexibleLink {
         }
     }
 
+    /// J = ∫ρS x² dx: the rigid inertia of the clamp part, link and patch about the motor
+    /// axis [kg·m²].
+    pub fn link_inertia(&self) -> f64 {
+        self.beam.rigid_inertia
+    }
+
+    /// J − fᵀM⁻¹f: the inertia the hub feels for a jump of θ̈ at rest [kg·m²].
+    pub fn effective_inertia(&self) -> f64 {
+        hub::effective_inertia(&self.beam, &self.integrator)
+    }
+
+    /// The torque the shaft applies to the beam about the motor axis for the current state,
+    /// with θ̈ = `inputs.motor_acceleration` and the actuator's moment for
+    /// `inputs.actuator_voltage` now applied [N·m] (docs/MODEL.md, section Hub torque).
+    pub fn hub_torque(&self, inputs: &Inputs) -> f64 {
+        hub::hub_torque(
+            &self.beam,
+            &self.integrator,
+            &self.state,
+            inputs.motor_acceleration,
+            self.actuator_moment(inputs.actuator_voltage),
+        )
+    }
+
+    /// The motor's torque: [`FlexibleLink::hub_torque`] plus `hub_inertia`·θ̈ [N·m].
+    pub fn motor_torque(&self, inputs: &Inputs) -> f64 {
+        self.hub_torque(inputs) + self.params.hub_inertia * inputs.motor_acceleration
+    }
+
+    /// The beam's angular momentum about the motor axis, θ̇ (J + δᵀM̃δ) + fᵀδ̇ [kg·m²/s].
+    pub fn angular_momentum(&self) -> f64 {
+        hub::angular_momentum(&self.beam, &self.integrator, &self.state)
+    }
+
     /// Surface strain −(h/2)·v″(x) at any x on the beam for the current state.
     pub fn strain_at(&self, x: f64) -> f64 {
         let row = curvature_row(&self.beam.mesh, x) * (-0.5 * self.params.link_thickness);
@@ -441,6 +476,7 @@ fn first_difference(a: &Parameters, b: &Parameters) -> Option<&'static str> {
         ("gauge_position", a.gauge_position, b.gauge_position),
         ("initial_angle", a.initial_angle, b.initial_angle),
         ("initial_speed", a.initial_speed, b.initial_speed),
+        ("hub_inertia", a.hub_inertia, b.hub_inertia),
     ];
     for (name, u, v) in scalars {
         if u.to_bits() != v.to_bits() {

@@ -49,6 +49,41 @@ impl NewmarkIntegrator {
         &self.beam.rotation_load * (-accel) + &self.moment_shape * moment
     }
 
+    /// The hub torque (docs/MODEL.md, section Hub torque) from the nodal state:
+    /// (J + δᵀM̃δ) θ̈ + 2θ̇ δᵀM̃δ̇ + fᵀδ̈ + β fᵀδ̇, M̃ = M (− K_G with stiffening), δ̈ from the nodal
+    /// equations' equilibrium under θ̈ = `motor_acceleration` and actuator moment `moment`.
+    pub fn hub_torque(&self, motor_acceleration: f64, moment: f64) -> f64 {
+        let m = &self.beam.mass;
+        let k = self
+            .beam
+            .stiffness_at_speed(self.motor_speed, self.stiffening);
+        let rhs = self.load(motor_acceleration, moment)
+            - &self.damping * &self.velocity
+            - &k * &self.displacement;
+        let acc = m.clone().cholesky().expect("M is SPD").solve(&rhs);
+        let mut reduced = m.clone();
+        if self.stiffening {
+            reduced -= &self.beam.geometric_stiffness;
+        }
+        let md = &reduced * &self.displacement;
+        (self.beam.rigid_inertia + self.displacement.dot(&md)) * motor_acceleration
+            + 2.0 * self.motor_speed * self.velocity.dot(&md)
+            + self.beam.rotation_load.dot(&acc)
+            + self.beam.mass_damping * self.beam.rotation_load.dot(&self.velocity)
+    }
+
+    /// The beam's angular momentum about the motor axis from the nodal state,
+    /// θ̇ (J + δᵀM̃δ) + fᵀδ̇ (docs/MODEL.md, section Hub torque).
+    pub fn angular_momentum(&self) -> f64 {
+        let mut reduced = self.beam.mass.clone();
+        if self.stiffening {
+            reduced -= &self.beam.geometric_stiffness;
+        }
+        let d = &self.displacement;
+        self.motor_speed * (self.beam.rigid_inertia + d.dot(&(&reduced * d)))
+            + self.beam.rotation_load.dot(&self.velocity)
+    }
+
     /// One step of h: equilibrium at the step's end, the excitation's values at its ends.
     pub fn step(&mut self, h: f64, exc: &Excitation) {
         let (a0, a1) = (exc.motor_acceleration, exc.motor_acceleration_rate);

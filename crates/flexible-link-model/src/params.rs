@@ -135,6 +135,9 @@ pub struct Parameters {
     pub initial_speed: f64,
     /// Adds the centrifugal (geometric) stiffening θ̇²K_G, which the paper's model leaves out.
     pub geometric_stiffening: bool,
+    /// The motor's rotor and hub about the motor axis [kg·m²]: the motor's torque is the hub
+    /// torque plus this times θ̈ (docs/MODEL.md, section Hub torque).
+    pub hub_inertia: f64,
 }
 
 /// Table I of the paper: the link.
@@ -197,6 +200,7 @@ impl Default for Parameters {
             initial_angle: 0.0,
             initial_speed: 0.0,
             geometric_stiffening: false,
+            hub_inertia: 0.0,
         }
     }
 }
@@ -306,6 +310,7 @@ impl Parameters {
         self.validate_tunable()?;
         finite("initial_angle", self.initial_angle)?;
         finite("initial_speed", self.initial_speed)?;
+        non_negative("hub_inertia", self.hub_inertia)?;
         let x = self.gauge_position;
         if !(x.is_finite() && x >= self.clamp.length && x <= self.total_length()) {
             return Err(ParameterError::Inconsistent(format!(
