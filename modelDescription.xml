@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleLinkPiezo"
-  guid="{e8f04211-82d9-741b-b4d6-ca7d7cb36e49}"
+  guid="{c48beb95-431d-fa3c-0e61-82a8e2080405}"
   description="Finite-element model of a horizontal flexible link on a servo motor, with a piezoelectric actuator near the root and a strain gauge (IMECS 2014 paper, Table I). Input the motor's angular acceleration and the actuator voltage; output the gauge strain."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -38,6 +38,7 @@
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -51,7 +52,7 @@
   <DefaultExperiment startTime="0" stopTime="5" stepSize="0.001"/>
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="motor_acceleration" valueReference="0" description="Motor angular acceleration (the prescribed hub motion)" causality="input" variability="continuous">
+    <ScalarVariable name="motor_acceleration" valueReference="0" description="Motor angular acceleration (the prescribed hub motion); ignored in torque mode (hub_drive = 2), where drive_torque drives the hub" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
     <!-- 2 -->
@@ -67,11 +68,11 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 5 -->
-    <ScalarVariable name="motor_angle" valueReference="12" description="Motor angle, integrated from motor_acceleration" causality="output" variability="continuous">
+    <ScalarVariable name="motor_angle" valueReference="12" description="Motor angle, integrated from motor_acceleration (in torque mode, from the coupled hub and beam equations)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 6 -->
-    <ScalarVariable name="motor_speed" valueReference="13" description="Motor angular speed, integrated from motor_acceleration" causality="output" variability="continuous">
+    <ScalarVariable name="motor_speed" valueReference="13" description="Motor angular speed, integrated from motor_acceleration (in torque mode, from the coupled hub and beam equations)" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 7 -->
@@ -230,6 +231,22 @@
     <ScalarVariable name="link_inertia" valueReference="151" description="Rigid inertia of the clamp part, the link and the actuator about the motor axis, the integral of rho S x^2 over the beam (the torque of a rigid link is link_inertia times motor_acceleration)" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2"/>
     </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="drive_torque" valueReference="2" description="Torque the motor applies to the hub in torque mode (hub_drive = 2), before the bearing's friction; ignored when motor_acceleration is prescribed" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="hub_acceleration" valueReference="17" description="Angular acceleration of the hub: motor_acceleration when it is prescribed; in torque mode that of the coupled hub and beam equations, which depends directly on drive_torque and actuator_voltage (read as hub_torque is)" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="hub_friction" valueReference="152" description="Viscous friction of the hub's bearing in torque mode: a torque of -hub_friction times motor_speed" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="hub_drive" valueReference="203" description="What drives the hub: 1 = the prescribed motor_acceleration; 2 = torque mode, drive_torque on a hub of inertia hub_inertia with friction hub_friction, motor_angle, motor_speed and hub_acceleration following from the coupled hub and beam equations" causality="parameter" variability="fixed">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -238,8 +255,9 @@
       <Unknown index="5" dependencies=""/>
       <Unknown index="6" dependencies=""/>
       <Unknown index="7" dependencies="2" dependenciesKind="dependent"/>
-      <Unknown index="42" dependencies="1 2" dependenciesKind="dependent dependent"/>
-      <Unknown index="43" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="42" dependencies="1 2 46" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 46" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 46" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3" dependencies=""/>
@@ -252,9 +270,10 @@
       <Unknown index="10" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
       <Unknown index="11" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
       <Unknown index="12" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 41"/>
-      <Unknown index="42" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 36 38 39"/>
-      <Unknown index="43" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 36 38 39 44"/>
+      <Unknown index="42" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 35 36 38 39 44 46 48 49"/>
+      <Unknown index="43" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 35 36 38 39 44 46 48 49"/>
       <Unknown index="45" dependencies="13 16 18 20 21 23 25 26 28 30"/>
+      <Unknown index="47" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 35 36 38 39 44 46 48 49"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -6,7 +6,7 @@
 
 use fmi2_export::Field;
 
-use crate::model::{GaugeElement, Inputs, Parameters, Preset};
+use crate::model::{GaugeElement, HubDrive, Inputs, Parameters, Preset};
 use crate::plant::{Plant, PlantOutputs};
 use crate::vr;
 
@@ -76,6 +76,32 @@ pub const FIELDS: &[(u32, PlantField)] = &[
     (vr::MOTOR_TORQUE, Output(|y| y.motor_torque)),
     (vr::HUB_INERTIA, Real(|p| &mut p.hub_inertia)),
     (vr::LINK_INERTIA, Calculated(|m, ctx| m.link_inertia(ctx))),
+    (
+        vr::DRIVE_TORQUE,
+        Input {
+            value: |i| &mut i.drive_torque,
+            rate: Some(|i| &mut i.drive_torque_rate),
+        },
+    ),
+    (vr::HUB_ACCELERATION, Output(|y| y.hub_acceleration)),
+    (vr::HUB_FRICTION, Real(|p| &mut p.hub_friction)),
+    (
+        vr::HUB_DRIVE,
+        Choice {
+            get: |p| match p.hub_drive {
+                HubDrive::Prescribed => 1,
+                HubDrive::Torque => 2,
+            },
+            set: |p, x| {
+                p.hub_drive = match x {
+                    1 => HubDrive::Prescribed,
+                    2 => HubDrive::Torque,
+                    _ => return Err("must be 1 (prescribed motor_acceleration) or 2 (torque)"),
+                };
+                Ok(())
+            },
+        },
+    ),
     (
         vr::NATURAL_FREQUENCY_1,
         Calculated(|m, ctx| m.natural_frequency(ctx, 1)),

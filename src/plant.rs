@@ -39,6 +39,8 @@ pub struct PlantOutputs {
     pub hub_torque: f64,
     /// hub_torque plus hub_inertia·θ̈ [N·m].
     pub motor_torque: f64,
+    /// θ̈: the input, or the coupled equations' in torque mode [rad/s²].
+    pub hub_acceleration: f64,
 }
 
 /// The plant's part of an FMU state.
@@ -139,6 +141,7 @@ impl Model for Plant {
             link: link.outputs(inputs.actuator_voltage),
             hub_torque: link.hub_torque(&inputs),
             motor_torque: link.motor_torque(&inputs),
+            hub_acceleration: link.hub_acceleration(&inputs),
         })
     }
 

@@ -31,7 +31,7 @@ fn get(f: &Fmu, ty: Type, r: u32) -> (i32, Start) {
 #[test]
 fn the_table_is_the_description() {
     // Facts of the XML as the brief states them, checked against the generated table.
-    assert_eq!(VARIABLES.len(), 45);
+    assert_eq!(VARIABLES.len(), 49);
     let find = |name: &str| VARIABLES.iter().find(|v| v.name == name).unwrap();
     assert_eq!(find("strain").causality, Causality::Output);
     assert_eq!(find("motor_acceleration").causality, Causality::Input);
@@ -53,6 +53,8 @@ fn the_table_is_the_description() {
     assert_eq!(find("hub_torque").causality, Causality::Output);
     assert_eq!(find("motor_torque").causality, Causality::Output);
     assert_eq!(find("hub_inertia").start, Start::Real(0.0));
+    assert_eq!(find("drive_torque").causality, Causality::Input);
+    assert_eq!(find("hub_drive").start, Start::Integer(1));
     assert_eq!(
         find("link_inertia").causality,
         Causality::CalculatedParameter

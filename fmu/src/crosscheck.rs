@@ -52,6 +52,8 @@ const PULSE_VOLTS: f64 = 50.0;
 
 const MOTOR_ACCELERATION: &str = "motor_acceleration";
 const ACTUATOR_VOLTAGE: &str = "actuator_voltage";
+/// The torque-mode input; the scenario keeps the hub prescribed (hub_drive = 1), so it is 0.
+const DRIVE_TORQUE: &str = "drive_torque";
 
 fn motor_acceleration(t: f64) -> f64 {
     // The profile only (the motion crate's closed form, as the demo uses it), not the model.
@@ -178,11 +180,12 @@ fn readme(md: &ModelDescription, outputs: &[&str], peaks: &[f64]) -> String {
          - Parameters: the start values of `modelDescription.xml` (Model II, with the actuator).\n\
          - Time {START_TIME:?} s to {STOP_TIME:?} s, fixed communication step {} s \
          (`{model}_ref.opt`).\n\
-         - Inputs (`{model}_in.csv`, one row per communication point), both continuous:\n\
+         - Inputs (`{model}_in.csv`, one row per communication point), all continuous:\n\
          \x20 - `{MOTOR_ACCELERATION}` [rad/s2]: a cycloidal move of {:.4} rad (90°) in \
          T = {MOVE_TIME} s, θ̈(t) = (2π·Θ/T²)·sin(2π·t/T) for 0 ≤ t < T, then 0;\n\
          \x20 - `{ACTUATOR_VOLTAGE}` [V]: a pulse E(t) = {PULSE_VOLTS}·sin²(π·(t − {PULSE_START})/{PULSE_LENGTH}) \
-         for {PULSE_START} s ≤ t ≤ {} s, else 0.\n",
+         for {PULSE_START} s ≤ t ≤ {} s, else 0;\n\
+         \x20 - `{DRIVE_TORQUE}` [N.m]: 0 (ignored: the hub's motion is prescribed).\n",
         1.0 / f64::from(STEPS_PER_SECOND),
         MOVE_ANGLE,
         PULSE_START + PULSE_LENGTH,
@@ -253,9 +256,9 @@ pub fn write(fmu: &Path, md: &ModelDescription) -> Result<PathBuf, String> {
         .filter(|v| v.causality == "input")
         .map(|v| v.name.as_str())
         .collect();
-    if inputs != [MOTOR_ACCELERATION, ACTUATOR_VOLTAGE] {
+    if inputs != [MOTOR_ACCELERATION, ACTUATOR_VOLTAGE, DRIVE_TORQUE] {
         return Err(format!(
-            "crosscheck: the scenario drives {MOTOR_ACCELERATION} and {ACTUATOR_VOLTAGE}, but the inputs are {inputs:?}"
+            "crosscheck: the scenario drives {MOTOR_ACCELERATION}, {ACTUATOR_VOLTAGE} and {DRIVE_TORQUE}, but the inputs are {inputs:?}"
         ));
     }
     let outputs: Vec<&str> = md
@@ -267,7 +270,7 @@ pub fn write(fmu: &Path, md: &ModelDescription) -> Result<PathBuf, String> {
 
     let input_rows: Vec<Vec<f64>> = times()
         .into_iter()
-        .map(|t| vec![t, motor_acceleration(t), actuator_voltage(t)])
+        .map(|t| vec![t, motor_acceleration(t), actuator_voltage(t), 0.0])
         .collect();
     let ref_rows = reference_run(fmu, &outputs, &input_rows)?;
     let peaks: Vec<f64> = (1..=outputs.len())

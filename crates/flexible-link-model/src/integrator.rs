@@ -147,6 +147,11 @@ impl ModalIntegrator {
         &self.rotation_load
     }
 
+    /// Φᵀ b: the actuator's unit moment pair in modal coordinates (zeros without one).
+    pub fn modal_moment_load(&self) -> &[f64] {
+        &self.moment_load
+    }
+
     /// G = Φᵀ K_G Φ when geometric stiffening is on.
     pub fn coupling(&self) -> Option<&DMatrix<f64>> {
         self.coupling.as_ref()

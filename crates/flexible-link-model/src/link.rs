@@ -6,11 +6,12 @@ use thiserror::Error;
 
 use super::actuator::PiezoPatch;
 use super::assembly::Beam;
+use super::free_hub::{FreeHub, TorqueExcitation};
 use super::hub;
 use super::integrator::{Excitation, ModalIntegrator};
 use super::mesh::Mesh;
 use super::modes::Modes;
-use super::params::{ParameterError, Parameters, ACTUATOR_NAMES, CLAMP_NAMES, LINK_NAMES};
+use super::params::{HubDrive, ParameterError, Parameters};
 use nalgebra::DVector;
 
 use super::sensor::{curvature_row, deflection_row, StrainGauge};
@@ -28,6 +29,10 @@ pub struct Inputs {
     pub actuator_voltage: f64,
     /// dE/dt [V/s].
     pub actuator_voltage_rate: f64,
+    /// Drive torque on the hub in torque mode [N·m] (ignored when θ̈ is prescribed).
+    pub drive_torque: f64,
+    /// dτ/dt [N·m/s].
+    pub drive_torque_rate: f64,
 }
 
 /// What the model reports at a communication point.
@@ -140,6 +145,8 @@ pub struct FlexibleLink {
     /// Gauge strain and tip deflection as rows over the modal coordinates.
     strain_row: DVector<f64>,
     tip_row: DVector<f64>,
+    /// The coupled hub and beam, when a torque drives the hub.
+    free_hub: Option<FreeHub>,
     state: LinkState,
 }
 
@@ -173,7 +180,10 @@ impl FlexibleLink {
         let strain_row = finite_strain_row(&integrator, &gauge, params)?;
         let tip_row = integrator.project_row(&deflection_row(&mesh, mesh.length()));
         let n = integrator.mode_count();
+        let free_hub = (params.hub_drive == HubDrive::Torque)
+            .then(|| FreeHub::new(&beam, &integrator, params.hub_inertia, params.hub_friction));
         Ok(FlexibleLink {
+            free_hub,
             state: LinkState {
                 motor_angle: params.initial_angle,
                 motor_speed: params.initial_speed,
@@ -213,7 +223,7 @@ impl FlexibleLink {
         fixed.voltage_min = self.params.voltage_min;
         fixed.voltage_max = self.params.voltage_max;
         fixed.link_thickness = self.params.link_thickness;
-        if let Some(name) = first_difference(&self.params, &fixed) {
+        if let Some(name) = self.params.first_difference(&fixed) {
             return Err(ParameterError::NotTunable { name });
         }
         params.validate_tunable()?;
@@ -327,7 +337,12 @@ impl FlexibleLink {
     /// The torque the shaft applies to the beam about the motor axis for the current state,
     /// with θ̈ = `inputs.motor_acceleration` and the actuator's moment for
     /// `inputs.actuator_voltage` now applied [N·m] (docs/MODEL.md, section Hub torque).
+    /// In torque mode it is the hub equation's τ − bθ̇ − J_h θ̈ (section Torque-driven hub).
     pub fn hub_torque(&self, inputs: &Inputs) -> f64 {
+        if self.free_hub.is_some() {
+            let accel = self.hub_acceleration(inputs);
+            return self.motor_torque(inputs) - self.params.hub_inertia * accel;
+        }
         hub::hub_torque(
             &self.beam,
             &self.integrator,
@@ -337,9 +352,31 @@ impl FlexibleLink {
         )
     }
 
-    /// The motor's torque: [`FlexibleLink::hub_torque`] plus `hub_inertia`·θ̈ [N·m].
+    /// The motor's torque: [`FlexibleLink::hub_torque`] plus `hub_inertia`·θ̈ [N·m]; in torque
+    /// mode the drive torque less the bearing's friction.
     pub fn motor_torque(&self, inputs: &Inputs) -> f64 {
-        self.hub_torque(inputs) + self.params.hub_inertia * inputs.motor_acceleration
+        match &self.free_hub {
+            Some(_) => inputs.drive_torque - self.params.hub_friction * self.state.motor_speed,
+            None => self.hub_torque(inputs) + self.params.hub_inertia * inputs.motor_acceleration,
+        }
+    }
+
+    /// θ̈ [rad/s²]: the input when it is prescribed, else that of the coupled equations for
+    /// the current state and inputs (docs/MODEL.md, section Torque-driven hub).
+    pub fn hub_acceleration(&self, inputs: &Inputs) -> f64 {
+        match &self.free_hub {
+            Some(hub) => hub.acceleration(
+                &self.state,
+                inputs.drive_torque,
+                self.actuator_moment(inputs.actuator_voltage),
+            ),
+            None => inputs.motor_acceleration,
+        }
+    }
+
+    /// The coupled hub and beam in torque mode.
+    pub fn free_hub(&self) -> Option<&FreeHub> {
+        self.free_hub.as_ref()
     }
 
     /// The beam's angular momentum about the motor axis, θ̇ (J + δᵀM̃δ) + fᵀδ̇ [kg·m²/s].
@@ -378,6 +415,8 @@ impl FlexibleLink {
             ("motor_acceleration_rate", inputs.motor_acceleration_rate),
             ("actuator_voltage", inputs.actuator_voltage),
             ("actuator_voltage_rate", inputs.actuator_voltage_rate),
+            ("drive_torque", inputs.drive_torque),
+            ("drive_torque_rate", inputs.drive_torque_rate),
         ] {
             if !value.is_finite() {
                 return Err(StepError::NonFiniteInput { name, value });
@@ -390,16 +429,34 @@ impl FlexibleLink {
             moment_end: self
                 .actuator_moment(inputs.actuator_voltage + inputs.actuator_voltage_rate * h),
         };
-        let substeps = self.integrator.substeps(&self.state, h, &excitation);
+        let (substeps, max_substep) = match &self.free_hub {
+            Some(hub) => (hub.substeps(h), hub.max_substep),
+            None => (
+                self.integrator.substeps(&self.state, h, &excitation),
+                self.integrator.max_substep,
+            ),
+        };
         if substeps > MAX_SUBSTEPS as f64 {
             return Err(StepError::TooLong {
                 h,
                 substeps,
-                max_substep: self.integrator.max_substep,
+                max_substep,
             });
         }
         let mut next = self.state.clone();
-        self.integrator.advance(&mut next, h, &excitation);
+        match &mut self.free_hub {
+            Some(hub) => hub.advance(
+                &mut next,
+                h,
+                &TorqueExcitation {
+                    torque: inputs.drive_torque,
+                    torque_rate: inputs.drive_torque_rate,
+                    moment_start: excitation.moment_start,
+                    moment_end: excitation.moment_end,
+                },
+            ),
+            None => self.integrator.advance(&mut next, h, &excitation),
+        }
         self.check_state(&next)?;
         self.state = next;
         Ok(())
@@ -450,53 +507,4 @@ fn finite_strain_row(
 
 fn dot(row: &DVector<f64>, q: &[f64]) -> f64 {
     row.iter().zip(q).map(|(a, b)| a * b).sum()
-}
-
-/// The FMU name of the first parameter that differs between `a` and `b`.
-fn first_difference(a: &Parameters, b: &Parameters) -> Option<&'static str> {
-    let sections = [
-        (&LINK_NAMES, &a.link, &b.link),
-        (&CLAMP_NAMES, &a.clamp, &b.clamp),
-        (&ACTUATOR_NAMES, &a.actuator, &b.actuator),
-    ];
-    for (names, x, y) in sections {
-        for (name, (u, v)) in names.iter().zip(x.values().into_iter().zip(y.values())) {
-            if u.to_bits() != v.to_bits() {
-                return Some(name);
-            }
-        }
-    }
-    let scalars = [
-        (
-            "stiffness_damping",
-            a.stiffness_damping,
-            b.stiffness_damping,
-        ),
-        ("mass_damping", a.mass_damping, b.mass_damping),
-        ("gauge_position", a.gauge_position, b.gauge_position),
-        ("initial_angle", a.initial_angle, b.initial_angle),
-        ("initial_speed", a.initial_speed, b.initial_speed),
-        ("hub_inertia", a.hub_inertia, b.hub_inertia),
-    ];
-    for (name, u, v) in scalars {
-        if u.to_bits() != v.to_bits() {
-            return Some(name);
-        }
-    }
-    if a.preset != b.preset {
-        return Some("model");
-    }
-    if a.mesh_refinement != b.mesh_refinement {
-        return Some("mesh_refinement");
-    }
-    if a.geometric_stiffening != b.geometric_stiffening {
-        return Some("geometric_stiffening");
-    }
-    if a.gauge_element != b.gauge_element {
-        return Some("gauge_element");
-    }
-    if a.actuator_stiffness != b.actuator_stiffness {
-        return Some("actuator_stiffness");
-    }
-    None
 }

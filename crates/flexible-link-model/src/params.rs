@@ -97,6 +97,16 @@ pub enum GaugeElement {
     Mean,
 }
 
+/// What drives the hub (docs/MODEL.md, section Torque-driven hub).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum HubDrive {
+    /// θ̈ is the input; the hub torque is an output.
+    #[default]
+    Prescribed,
+    /// A drive torque is the input; θ, θ̇ and θ̈ follow from the coupled equations.
+    Torque,
+}
+
 /// Everything that defines one run of the model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Parameters {
@@ -138,6 +148,10 @@ pub struct Parameters {
     /// The motor's rotor and hub about the motor axis [kg·m²]: the motor's torque is the hub
     /// torque plus this times θ̈ (docs/MODEL.md, section Hub torque).
     pub hub_inertia: f64,
+    /// Whether θ̈ or a drive torque is the input.
+    pub hub_drive: HubDrive,
+    /// Viscous friction of the hub's bearing in torque mode [N·m·s/rad].
+    pub hub_friction: f64,
 }
 
 /// Table I of the paper: the link.
@@ -201,6 +215,8 @@ impl Default for Parameters {
             initial_speed: 0.0,
             geometric_stiffening: false,
             hub_inertia: 0.0,
+            hub_drive: HubDrive::Prescribed,
+            hub_friction: 0.0,
         }
     }
 }
@@ -311,6 +327,7 @@ impl Parameters {
         finite("initial_angle", self.initial_angle)?;
         finite("initial_speed", self.initial_speed)?;
         non_negative("hub_inertia", self.hub_inertia)?;
+        non_negative("hub_friction", self.hub_friction)?;
         let x = self.gauge_position;
         if !(x.is_finite() && x >= self.clamp.length && x <= self.total_length()) {
             return Err(ParameterError::Inconsistent(format!(
@@ -345,6 +362,62 @@ impl Parameters {
             )));
         }
         Ok(())
+    }
+}
+
+impl Parameters {
+    /// The FMU name of the first parameter that differs between `self` and `b`.
+    pub fn first_difference(&self, b: &Parameters) -> Option<&'static str> {
+        let a = self;
+        let sections = [
+            (&LINK_NAMES, &a.link, &b.link),
+            (&CLAMP_NAMES, &a.clamp, &b.clamp),
+            (&ACTUATOR_NAMES, &a.actuator, &b.actuator),
+        ];
+        for (names, x, y) in sections {
+            for (name, (u, v)) in names.iter().zip(x.values().into_iter().zip(y.values())) {
+                if u.to_bits() != v.to_bits() {
+                    return Some(name);
+                }
+            }
+        }
+        let scalars = [
+            (
+                "stiffness_damping",
+                a.stiffness_damping,
+                b.stiffness_damping,
+            ),
+            ("mass_damping", a.mass_damping, b.mass_damping),
+            ("gauge_position", a.gauge_position, b.gauge_position),
+            ("initial_angle", a.initial_angle, b.initial_angle),
+            ("initial_speed", a.initial_speed, b.initial_speed),
+            ("hub_inertia", a.hub_inertia, b.hub_inertia),
+            ("hub_friction", a.hub_friction, b.hub_friction),
+        ];
+        for (name, u, v) in scalars {
+            if u.to_bits() != v.to_bits() {
+                return Some(name);
+            }
+        }
+        if a.preset != b.preset {
+            return Some("model");
+        }
+        if a.mesh_refinement != b.mesh_refinement {
+            return Some("mesh_refinement");
+        }
+        if a.geometric_stiffening != b.geometric_stiffening {
+            return Some("geometric_stiffening");
+        }
+        if a.gauge_element != b.gauge_element {
+            return Some("gauge_element");
+        }
+        if a.actuator_stiffness != b.actuator_stiffness {
+            return Some("actuator_stiffness");
+        }
+        if a.hub_drive != b.hub_drive {
+            return Some("hub_drive");
+        }
+        None
     }
 }
 

@@ -325,6 +325,7 @@ fn newmark_torque_difference(h: f64) -> f64 {
             motor_acceleration_rate: rate,
             actuator_voltage: voltage(t0),
             actuator_voltage_rate: (voltage(t1) - voltage(t0)) / h,
+            ..Inputs::default()
         };
         let (h_modal, h_full) = (link.angular_momentum(), newmark.angular_momentum());
         link.advance(h, &inputs).unwrap();

@@ -1,0 +1,354 @@
+//! `FreeHub`: the hub driven by a torque instead of a prescribed θ̈ (docs/MODEL.md, section
+//! Torque-driven hub). θ joins the beam's coordinates and the hub equation
+//!
+//! ```text
+//! (J_h + J) θ̈ + fᵀδ̈ + β fᵀδ̇ + b θ̇ = τ
+//! ```
+//!
+//! shares f with the beam's equations. In the resting beam's modal coordinates q (M = I,
+//! g = Φᵀf) the undamped coupled system has the mass [[J_t, gᵀ], [g, I]], J_t = J_h + J, and the
+//! stiffness diag(0, ω²). Its modes are a rigid rotation and n elastic modes whose eigenvalues
+//! are the roots of the secular equation
+//!
+//! ```text
+//! J_t − |g|² + Σᵢ gᵢ² ωᵢ² / (ωᵢ² − λ) = 0,
+//! ```
+//!
+//! one in each interval (ωₖ², ωₖ₊₁²) and one above ωₙ², with shapes qₖ ∝ gᵢ / (ωᵢ² − λₖ),
+//! θₖ = −gᵀqₖ / J_t. The stiffness-proportional damping αK is diagonal in these modes too, so each
+//! coupled mode is advanced by its exact [`Propagator`]. What is not (hub friction b, the mass
+//! damping β, the softening θ̇²(I − G) q, which depends on the state's own θ̇) is carried as a
+//! forcing, predicted and corrected once per substep of at most `max_substep`.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::assembly::Beam;
+use super::integrator::{ModalIntegrator, MAX_SUBSTEP};
+use super::propagator::Propagator;
+use super::recent::Recent;
+use super::state::LinkState;
+
+/// The excitation of a torque-driven step over [0, h]: drive torque and actuator moment, each
+/// varying linearly.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TorqueExcitation {
+    /// Drive torque at the start [N·m].
+    pub torque: f64,
+    /// dτ/dt [N·m/s].
+    pub torque_rate: f64,
+    /// Actuator moment at the start [N·m].
+    pub moment_start: f64,
+    /// Actuator moment at the end [N·m].
+    pub moment_end: f64,
+}
+
+/// The coupled rigid–elastic system of a torque-driven hub.
+#[derive(Clone, Debug)]
+pub struct FreeHub {
+    /// J_t = J_h + J [kg·m²].
+    total_inertia: f64,
+    friction: f64,
+    mass_damping: f64,
+    stiffness_damping: f64,
+    /// g = Φᵀf and ω² of the clamped modes, the unit moment pair in them.
+    g: Vec<f64>,
+    moment_load: Vec<f64>,
+    coupling: Option<DMatrix<f64>>,
+    /// λ of the coupled modes, the rigid one (0) first.
+    eigenvalues: Vec<f64>,
+    /// Column k: coupled mode k over (θ, q), mass-normalised.
+    shapes: DMatrix<f64>,
+    /// Each coupled mode's damping: αλₖ plus the diagonal of the friction's and the mass
+    /// damping's part in these modes (their off-diagonal part is carried).
+    damping: Vec<f64>,
+    /// The longest substep [s].
+    pub max_substep: f64,
+    props: Recent<u64, Vec<Propagator>>,
+}
+
+/// The root of the secular function in (lo, lo + width) (width = ∞ above the last pole),
+/// written as λ = lo + t so that λ − ωᵢ² keeps its precision near the pole at lo.
+fn secular_root(j_e: f64, g2w2: &[f64], omega2: &[f64], lo: f64, width: f64) -> f64 {
+    let f = |t: f64| {
+        j_e + g2w2
+            .iter()
+            .zip(omega2)
+            .map(|(a, w2)| a / ((w2 - lo) - t))
+            .sum::<f64>()
+    };
+    let (mut a, mut b) = (0.0, width);
+    if !width.is_finite() {
+        b = lo.max(1.0);
+        while f(b) < 0.0 {
+            b *= 2.0;
+        }
+    }
+    // F rises monotonically from −∞ at the pole to +∞ at the next one: bisection to the last
+    // bit.
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            break;
+        }
+        if f(m) < 0.0 {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    lo + 0.5 * (a + b)
+}
+
+fn stiffness_damping_of(beam: &Beam) -> f64 {
+    beam.stiffness_damping
+}
+
+impl FreeHub {
+    /// The coupled system of `beam` (modes of `integrator`) on a hub of inertia `hub_inertia`
+    /// [kg·m²] with viscous friction `friction` [N·m·s/rad].
+    pub fn new(beam: &Beam, integrator: &ModalIntegrator, hub_inertia: f64, friction: f64) -> Self {
+        let g: Vec<f64> = integrator.modal_rotation_load().to_vec();
+        let omega2 = integrator.eigenvalues();
+        let n = g.len();
+        let total_inertia = hub_inertia + beam.rigid_inertia;
+        let j_e = total_inertia - g.iter().map(|x| x * x).sum::<f64>();
+        let g2w2: Vec<f64> = g.iter().zip(omega2).map(|(x, w2)| x * x * w2).collect();
+        let mut eigenvalues = vec![0.0];
+        let mut shapes = DMatrix::zeros(n + 1, n + 1);
+        shapes[(0, 0)] = 1.0 / total_inertia.sqrt();
+        for k in 0..n {
+            let width = if k + 1 < n {
+                omega2[k + 1] - omega2[k]
+            } else {
+                f64::INFINITY
+            };
+            // A mode the hub does not load (gₖ = 0) keeps its clamped ω² and shape.
+            let (lambda, q) = if g2w2[k] == 0.0 {
+                (omega2[k], (0..n).map(|i| f64::from(i == k)).collect())
+            } else {
+                let lambda = secular_root(j_e, &g2w2, omega2, omega2[k], width);
+                let t = lambda - omega2[k];
+                // qᵢ ∝ gᵢ/(ωᵢ² − λ), scaled by −t so that a root next to its pole (t → 0, a
+                // stiff mode the hub hardly loads) gives gₖ eₖ instead of ∞.
+                let q: Vec<f64> = (0..n)
+                    .map(|i| {
+                        if i == k {
+                            g[k]
+                        } else {
+                            t * g[i] / (t - (omega2[i] - omega2[k]))
+                        }
+                    })
+                    .collect();
+                (lambda, q)
+            };
+            let gq: f64 = g.iter().zip(&q).map(|(a, b)| a * b).sum();
+            let theta = -gq / total_inertia;
+            // yᵀ M_c y = J_t θ² + 2θ gᵀq + qᵀq.
+            let norm = (total_inertia * theta * theta
+                + 2.0 * theta * gq
+                + q.iter().map(|x| x * x).sum::<f64>())
+            .sqrt();
+            shapes[(0, k + 1)] = theta / norm;
+            for i in 0..n {
+                shapes[(i + 1, k + 1)] = q[i] / norm;
+            }
+            eigenvalues.push(lambda);
+        }
+        // The friction and mass damping forces over (θ, q) are −B v, B = [[b, βgᵀ], [0, βI]].
+        let damping = (0..=n)
+            .map(|k| {
+                let y = shapes.column(k);
+                let yq = y.rows(1, n);
+                let gq: f64 = g.iter().zip(yq.iter()).map(|(a, b)| a * b).sum();
+                stiffness_damping_of(beam) * eigenvalues[k]
+                    + y[0] * (friction * y[0] + beam.mass_damping * gq)
+                    + beam.mass_damping * yq.norm_squared()
+            })
+            .collect();
+        FreeHub {
+            damping,
+            total_inertia,
+            friction,
+            mass_damping: beam.mass_damping,
+            stiffness_damping: beam.stiffness_damping,
+            moment_load: integrator.modal_moment_load().to_vec(),
+            coupling: integrator.coupling().cloned(),
+            g,
+            eigenvalues,
+            shapes,
+            max_substep: MAX_SUBSTEP,
+            props: Recent::new(16),
+        }
+    }
+
+    /// λ = ω² of the coupled modes [rad²/s²], the rigid rotation's 0 first.
+    pub fn eigenvalues(&self) -> &[f64] {
+        &self.eigenvalues
+    }
+
+    /// The largest entry of YᵀM_cY − I for the coupled modes Y: how far from mass-orthonormal
+    /// the computed shapes are.
+    pub fn orthogonality_defect(&self) -> f64 {
+        let n = self.shapes.ncols();
+        let my = DMatrix::from_columns(
+            &(0..n)
+                .map(|k| self.mass_times(&self.shapes.column(k).into_owned()))
+                .collect::<Vec<_>>(),
+        );
+        let s = self.shapes.transpose() * my - DMatrix::identity(n, n);
+        s.amax()
+    }
+
+    /// J_t = J_h + J [kg·m²].
+    pub fn total_inertia(&self) -> f64 {
+        self.total_inertia
+    }
+
+    /// M_c x for x = (θ, q).
+    fn mass_times(&self, x: &DVector<f64>) -> DVector<f64> {
+        let n = self.g.len();
+        let mut y = DVector::zeros(n + 1);
+        y[0] = self.total_inertia * x[0];
+        for i in 0..n {
+            y[0] += self.g[i] * x[i + 1];
+            y[i + 1] = self.g[i] * x[0] + x[i + 1];
+        }
+        y
+    }
+
+    /// The forces the coupled modes do not diagonalise, over (θ, q): hub friction, mass damping
+    /// and its moment, the softening (and stiffening) at the state's own θ̇.
+    fn carried(&self, x: &DVector<f64>, v: &DVector<f64>) -> DVector<f64> {
+        let n = self.g.len();
+        let speed = v[0];
+        let q = x.rows(1, n);
+        let q_dot = v.rows(1, n);
+        let mut f = DVector::zeros(n + 1);
+        f[0] = -self.friction * speed - self.mass_damping * self.g_dot(&q_dot.into_owned());
+        let mut soft = q.into_owned() * (speed * speed);
+        if let Some(gm) = &self.coupling {
+            soft -= gm * q * (speed * speed);
+        }
+        for i in 0..n {
+            f[i + 1] = soft[i] - self.mass_damping * q_dot[i];
+        }
+        f
+    }
+
+    fn g_dot(&self, v: &DVector<f64>) -> f64 {
+        self.g.iter().zip(v.iter()).map(|(a, b)| a * b).sum()
+    }
+
+    /// The input forces over (θ, q) for drive torque τ and actuator moment m.
+    fn applied(&self, torque: f64, moment: f64) -> DVector<f64> {
+        let n = self.g.len();
+        let mut f = DVector::zeros(n + 1);
+        f[0] = torque;
+        for i in 0..n {
+            f[i + 1] = moment * self.moment_load[i];
+        }
+        f
+    }
+
+    fn coordinates(state: &LinkState) -> (DVector<f64>, DVector<f64>) {
+        let x = DVector::from_iterator(
+            state.q.len() + 1,
+            std::iter::once(state.motor_angle).chain(state.q.iter().copied()),
+        );
+        let v = DVector::from_iterator(
+            state.q.len() + 1,
+            std::iter::once(state.motor_speed).chain(state.q_dot.iter().copied()),
+        );
+        (x, v)
+    }
+
+    /// θ̈ of the coupled equations at `state` for drive torque `torque` and actuator moment
+    /// `moment` [rad/s²].
+    pub fn acceleration(&self, state: &LinkState, torque: f64, moment: f64) -> f64 {
+        let (x, v) = Self::coordinates(state);
+        let force = self.applied(torque, moment) + self.carried(&x, &v);
+        let eta = self.shapes.transpose() * self.mass_times(&x);
+        let eta_dot = self.shapes.transpose() * self.mass_times(&v);
+        let modal_force = self.shapes.transpose() * force;
+        let eta_ddot = DVector::from_iterator(
+            eta.len(),
+            (0..eta.len()).map(|k| {
+                let l = self.eigenvalues[k];
+                modal_force[k] - self.stiffness_damping * l * eta_dot[k] - l * eta[k]
+            }),
+        );
+        (self.shapes.row(0) * eta_ddot)[0]
+    }
+
+    /// How many substeps a step of h takes.
+    pub fn substeps(&self, h: f64) -> f64 {
+        (h / self.max_substep * (1.0 - 1e-9)).ceil().max(1.0)
+    }
+
+    /// Advances `state` over h.
+    pub fn advance(&mut self, state: &mut LinkState, h: f64, exc: &TorqueExcitation) {
+        let substeps = self.substeps(h) as usize;
+        let hs = h / substeps as f64;
+        let (eigenvalues, damping) = (&self.eigenvalues, &self.damping);
+        let props = self
+            .props
+            .get_or_insert_with(hs.to_bits(), || {
+                eigenvalues
+                    .iter()
+                    .zip(damping)
+                    .map(|(&l, &c)| Propagator::new(l, c, hs))
+                    .collect()
+            })
+            .clone();
+        let alpha = self.stiffness_damping;
+        // The carried forcing in modal coordinates: all of it, less the diagonal damping the
+        // propagators already hold.
+        let modal_carried = |x: &DVector<f64>, v: &DVector<f64>| {
+            let mut c = self.shapes.transpose() * self.carried(x, v);
+            let eta_dot = self.shapes.transpose() * self.mass_times(v);
+            for k in 0..c.len() {
+                c[k] += (self.damping[k] - alpha * self.eigenvalues[k]) * eta_dot[k];
+            }
+            c
+        };
+        let moment_rate = (exc.moment_end - exc.moment_start) / h;
+        let (mut x, mut v) = Self::coordinates(state);
+        let yt = self.shapes.transpose();
+        for j in 0..substeps {
+            let t = j as f64 * hs;
+            let f0 = self.applied(
+                exc.torque + exc.torque_rate * t,
+                exc.moment_start + moment_rate * t,
+            );
+            let f1 = self.applied(exc.torque_rate, moment_rate);
+            let eta = &yt * self.mass_times(&x);
+            let eta_dot = &yt * self.mass_times(&v);
+            let run = |c0: &DVector<f64>, c1: &DVector<f64>| {
+                let g0 = &yt * &f0 + c0;
+                let g1 = &yt * &f1 + c1;
+                let mut e = DVector::zeros(eta.len());
+                let mut ed = DVector::zeros(eta.len());
+                for (k, p) in props.iter().enumerate() {
+                    let (a, b) = p.apply(eta[k], eta_dot[k], g0[k], g1[k]);
+                    e[k] = a;
+                    ed[k] = b;
+                }
+                (&self.shapes * e, &self.shapes * ed)
+            };
+            let c0 = modal_carried(&x, &v);
+            let zero = DVector::zeros(c0.len());
+            let (xp, vp) = run(&c0, &zero);
+            let chord = (modal_carried(&xp, &vp) - &c0) / hs;
+            let (x1, v1) = run(&c0, &chord);
+            x = x1;
+            v = v1;
+        }
+        state.motor_angle = x[0];
+        state.motor_speed = v[0];
+        let n = state.q.len();
+        for i in 0..n {
+            state.q[i] = x[i + 1];
+            state.q_dot[i] = v[i + 1];
+        }
+    }
+}
