@@ -192,7 +192,12 @@ fn scenario() -> Scenario {
     assert!(rel_tol > 0.0 && rel_tol <= 1e-6, "RelTol {rel_tol}");
     assert_eq!(
         inputs.names,
-        ["time", "motor_acceleration", "actuator_voltage"]
+        [
+            "time",
+            "motor_acceleration",
+            "actuator_voltage",
+            "drive_torque"
+        ]
     );
     Scenario {
         fmu,

@@ -99,6 +99,18 @@ fn secular_root(j_e: f64, g2w2: &[f64], omega2: &[f64], lo: f64, width: f64) -> 
     lo + 0.5 * (a + b)
 }
 
+/// M_c x for x = (θ, q), M_c = [[J_t, gᵀ], [g, I]].
+fn mass_product(x: &DVector<f64>, total_inertia: f64, g: &[f64]) -> DVector<f64> {
+    let n = g.len();
+    let mut y = DVector::zeros(n + 1);
+    y[0] = total_inertia * x[0];
+    for i in 0..n {
+        y[0] += g[i] * x[i + 1];
+        y[i + 1] = g[i] * x[0] + x[i + 1];
+    }
+    y
+}
+
 fn stiffness_damping_of(beam: &Beam) -> f64 {
     beam.stiffness_damping
 }
@@ -154,6 +166,25 @@ impl FreeHub {
             }
             eigenvalues.push(lambda);
         }
+        // Shapes from the secular equation are mass-orthonormal only to ~1e-8 (the stiff modes'
+        // roots sit next to their poles); Gram–Schmidt in the M_c inner product, from the
+        // rigid and lowest modes up and twice, restores it to rounding without moving the low
+        // modes, which the secular vectors give best.
+        for _ in 0..2 {
+            for k in 0..=n {
+                for j in 0..k {
+                    let mj = mass_product(&shapes.column(j).into_owned(), total_inertia, &g);
+                    let c = mj.dot(&shapes.column(k));
+                    let yj = shapes.column(j).into_owned();
+                    let mut yk = shapes.column_mut(k);
+                    yk -= yj * c;
+                }
+                let mk = mass_product(&shapes.column(k).into_owned(), total_inertia, &g);
+                let norm = mk.dot(&shapes.column(k)).sqrt();
+                let mut yk = shapes.column_mut(k);
+                yk /= norm;
+            }
+        }
         // The friction and mass damping forces over (θ, q) are −B v, B = [[b, βgᵀ], [0, βI]].
         let damping = (0..=n)
             .map(|k| {
@@ -206,14 +237,7 @@ impl FreeHub {
 
     /// M_c x for x = (θ, q).
     fn mass_times(&self, x: &DVector<f64>) -> DVector<f64> {
-        let n = self.g.len();
-        let mut y = DVector::zeros(n + 1);
-        y[0] = self.total_inertia * x[0];
-        for i in 0..n {
-            y[0] += self.g[i] * x[i + 1];
-            y[i + 1] = self.g[i] * x[0] + x[i + 1];
-        }
-        y
+        mass_product(x, self.total_inertia, &self.g)
     }
 
     /// The forces the coupled modes do not diagonalise, over (θ, q): hub friction, mass damping
@@ -303,17 +327,20 @@ impl FreeHub {
         let alpha = self.stiffness_damping;
         // The carried forcing in modal coordinates: all of it, less the diagonal damping the
         // propagators already hold.
-        let modal_carried = |x: &DVector<f64>, v: &DVector<f64>| {
-            let mut c = self.shapes.transpose() * self.carried(x, v);
-            let eta_dot = self.shapes.transpose() * self.mass_times(v);
+        let modal_carried = |eta: &DVector<f64>, eta_dot: &DVector<f64>| {
+            let (x, v) = (&self.shapes * eta, &self.shapes * eta_dot);
+            let mut c = self.shapes.transpose() * self.carried(&x, &v);
             for k in 0..c.len() {
                 c[k] += (self.damping[k] - alpha * self.eigenvalues[k]) * eta_dot[k];
             }
             c
         };
         let moment_rate = (exc.moment_end - exc.moment_start) / h;
-        let (mut x, mut v) = Self::coordinates(state);
+        let (x, v) = Self::coordinates(state);
         let yt = self.shapes.transpose();
+        // The state stays in the coupled modes over the whole step: one transformation each way.
+        let mut eta = &yt * self.mass_times(&x);
+        let mut eta_dot = &yt * self.mass_times(&v);
         for j in 0..substeps {
             let t = j as f64 * hs;
             let f0 = self.applied(
@@ -321,8 +348,6 @@ impl FreeHub {
                 exc.moment_start + moment_rate * t,
             );
             let f1 = self.applied(exc.torque_rate, moment_rate);
-            let eta = &yt * self.mass_times(&x);
-            let eta_dot = &yt * self.mass_times(&v);
             let run = |c0: &DVector<f64>, c1: &DVector<f64>| {
                 let g0 = &yt * &f0 + c0;
                 let g1 = &yt * &f1 + c1;
@@ -333,16 +358,17 @@ impl FreeHub {
                     e[k] = a;
                     ed[k] = b;
                 }
-                (&self.shapes * e, &self.shapes * ed)
+                (e, ed)
             };
-            let c0 = modal_carried(&x, &v);
+            let c0 = modal_carried(&eta, &eta_dot);
             let zero = DVector::zeros(c0.len());
-            let (xp, vp) = run(&c0, &zero);
-            let chord = (modal_carried(&xp, &vp) - &c0) / hs;
-            let (x1, v1) = run(&c0, &chord);
-            x = x1;
-            v = v1;
+            let (ep, edp) = run(&c0, &zero);
+            let chord = (modal_carried(&ep, &edp) - &c0) / hs;
+            let (e1, ed1) = run(&c0, &chord);
+            eta = e1;
+            eta_dot = ed1;
         }
+        let (x, v) = (&self.shapes * eta, &self.shapes * eta_dot);
         state.motor_angle = x[0];
         state.motor_speed = v[0];
         let n = state.q.len();

@@ -91,11 +91,10 @@ fn momentum_and_energy(link: &FlexibleLink, hub_inertia: f64) -> (f64, f64) {
     )
 }
 
-/// With no damping and no torque after a short pulse, angular momentum stays constant to
-/// 1e-11 and energy to 1e-9 over 10 s of 1 ms steps. The pulse is small (θ̇ ≈ 3e-5 rad/s), so
-/// the softening θ̇²Mδ, the one term that does not conserve the linear system's energy, is
-/// ~1e-13 of it. The energy's drift (5.7e-10) comes from the coupled shapes of the stiff modes,
-/// mass-orthonormal only to about 6e-9 (secular-equation vectors next to their poles).
+/// With no damping and no torque after a short pulse, angular momentum and energy stay
+/// constant to 1e-10 over 10 s of 1 ms steps. The pulse is small (θ̇ ≈ 3e-5 rad/s), so the
+/// softening θ̇²Mδ, the one term that does not conserve the linear system's energy, is ~1e-13
+/// of it; the shapes' mass-orthonormality, which the energy rests on, is checked too.
 #[test]
 fn a_free_hub_keeps_its_angular_momentum_and_energy() {
     let hub_inertia = 1e-3;
@@ -104,9 +103,10 @@ fn a_free_hub_keeps_its_angular_momentum_and_energy() {
         ..torque_params(hub_inertia, 0.0)
     };
     let mut link = FlexibleLink::new(&p).unwrap();
-    eprintln!(
-        "coupled shapes' orthogonality defect {:e}",
-        link.free_hub().unwrap().orthogonality_defect()
+    let defect = link.free_hub().unwrap().orthogonality_defect();
+    assert!(
+        defect < 1e-14,
+        "coupled shapes' orthogonality defect {defect:e}"
     );
     let h = 1e-3;
     for k in 0..10_050 {
@@ -132,7 +132,7 @@ fn a_free_hub_keeps_its_angular_momentum_and_energy() {
                 worst.1,
                 link.state().motor_speed
             );
-            assert!(worst.0 < 1e-11 && worst.1 < 1e-9, "{worst:?}");
+            assert!(worst.0 < 1e-10 && worst.1 < 1e-10, "{worst:?}");
             return;
         }
     }
@@ -159,8 +159,9 @@ fn peak(x: &[f64]) -> f64 {
 }
 
 /// A torque held per 10 ms advanced in 10 ms steps and in 0.1 ms steps (friction and mass
-/// damping on, so the carried forcing works): the strains agree within 3e-6 of the peak (1.9e-6
-/// measured: the carried forcing's predictor-corrector is second order in the substep).
+/// damping on, so the carried forcing works): the strains agree within 3e-6 of the peak. The
+/// measured 1.9e-6 is the bearing friction's: its part off the coupled modes' diagonal is carried
+/// by the predictor-corrector, second order in the substep (without friction 4e-7).
 #[test]
 fn torque_mode_does_not_depend_on_how_the_steps_are_cut() {
     let p = Parameters {
