@@ -2,12 +2,15 @@
 //!
 //! [`params`] → [`mesh`] → [`assembly`] ([`element`] matrices) → [`modes`] → [`integrator`]
 //! (exact per-mode [`propagator`]s), with the [`actuator`] and [`sensor`] as load and output
-//! vectors; [`link::FlexibleLink`] puts them together. [`newmark`] is the independent check.
+//! vectors; [`link::FlexibleLink`] puts them together and [`hub`] gives the torque on the
+//! shaft. [`newmark`] is the independent check.
 
 pub mod actuator;
 pub mod assembly;
 pub mod calibrate;
 pub mod element;
+pub mod free_hub;
+pub mod hub;
 pub mod integrator;
 pub mod linear;
 pub mod link;
@@ -22,11 +25,12 @@ pub mod state;
 
 pub use actuator::PiezoPatch;
 pub use assembly::Beam;
+pub use free_hub::{FreeHub, TorqueExcitation};
 pub use integrator::{Excitation, ModalIntegrator};
 pub use link::{FlexibleLink, Inputs, Outputs, SoftenedMode, StepError, SOFTENING_MARGIN};
 pub use mesh::{Mesh, Segment};
 pub use modes::Modes;
 pub use newmark::NewmarkIntegrator;
-pub use params::{GaugeElement, ParameterError, Parameters, Preset, Section};
+pub use params::{GaugeElement, HubDrive, ParameterError, Parameters, Preset, Section};
 pub use sensor::StrainGauge;
 pub use state::LinkState;
