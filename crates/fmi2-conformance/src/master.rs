@@ -131,6 +131,32 @@ impl Fmu {
         unsafe { fmi!(api.fmi2ExitInitializationMode)(self.c) }
     }
 
+    /// Initialisation with the Real `bad` set is refused at fmi2ExitInitializationMode with a
+    /// log naming every one of `names`; the instance stays in initialization mode, so setting
+    /// `fix` there lets fmi2ExitInitializationMode succeed and a 1 ms step run. This is the
+    /// "refused, not failed" contract of a parameter check the description's bounds cannot make.
+    #[track_caller]
+    pub fn refused_then_corrected(&self, bad: &[(u32, f64)], names: &[&str], fix: &[(u32, f64)]) {
+        assert_eq!(self.initialise(bad), ERROR, "{:?}", self.messages());
+        let log = self.log();
+        for n in names {
+            assert!(log.contains(n), "{n} not in {log}");
+        }
+        for &(v, x) in fix {
+            assert_eq!(
+                self.set_real(v, x),
+                OK,
+                "vr {v} = {x}: {:?}",
+                self.messages()
+            );
+        }
+        let api = self.api;
+        // SAFETY: a live instance.
+        let exit = unsafe { fmi!(api.fmi2ExitInitializationMode)(self.c) };
+        assert_eq!(exit, OK, "after the correction: {:?}", self.messages());
+        assert_eq!(self.step(0.0, 1e-3), OK, "{:?}", self.messages());
+    }
+
     /// Every message logged since instantiation or the last [`clear`](Self::clear).
     pub fn messages(&self) -> Vec<Message> {
         recorder::messages(&self.name)

@@ -41,25 +41,9 @@ fn a_real_outside_its_declared_range_is_refused_when_set() {
     assert_eq!(fmu.get_real(vr::SAMPLE_PERIOD), 1e-3, "unchanged");
 }
 
-/// Fixing the values named in the refusal lets initialisation end and the controller run.
-fn refused_then_fixed(name: &str, bad: &[(u32, f64)], names: &[&str], fix: &[(u32, f64)]) {
-    let fmu = new_instance(name);
-    assert_eq!(fmu.initialise(bad), ERROR);
-    let log = fmu.log();
-    for n in names {
-        assert!(log.contains(n), "{n} not in {log}");
-    }
-    for &(r, x) in fix {
-        assert_eq!(fmu.set_real(r, x), OK);
-    }
-    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
-    assert_eq!(fmu.step(0.0, 1e-3), OK);
-}
-
 #[test]
 fn crossed_voltage_limits_are_refused_naming_both_and_can_be_corrected() {
-    refused_then_fixed(
-        "crossed",
+    new_instance("crossed").refused_then_corrected(
         &[(vr::VOLTAGE_MIN, 10.0), (vr::VOLTAGE_MAX, 0.0)],
         &["voltage_min = 10 must not exceed voltage_max = 0"],
         &[(vr::VOLTAGE_MAX, 20.0)],
@@ -69,8 +53,7 @@ fn crossed_voltage_limits_are_refused_naming_both_and_can_be_corrected() {
 #[test]
 fn a_filter_above_the_nyquist_frequency_is_refused_naming_the_sample_period() {
     // 1/(2·0.004 s) = 125 Hz.
-    refused_then_fixed(
-        "nyquist2",
+    new_instance("nyquist2").refused_then_corrected(
         &[
             (vr::SAMPLE_PERIOD, 4e-3),
             (vr::DIFFERENTIATOR_FREQUENCY, 200.0),

@@ -38,21 +38,6 @@ fn a_real_outside_its_declared_range_is_refused_when_set() {
     assert_eq!(fmu.get_real(vr::INERTIA), 1.0605e-3, "unchanged");
 }
 
-/// Fixing the values named in the refusal lets initialisation end and the servo run.
-fn refused_then_fixed(name: &str, bad: &[(u32, f64)], names: &[&str], fix: &[(u32, f64)]) {
-    let fmu = new_instance(name);
-    assert_eq!(fmu.initialise(bad), ERROR);
-    let log = fmu.log();
-    for n in names {
-        assert!(log.contains(n), "{n} not in {log}");
-    }
-    for &(r, x) in fix {
-        assert_eq!(fmu.set_real(r, x), OK);
-    }
-    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
-    assert_eq!(fmu.step(0.0, 1e-3), OK);
-}
-
 #[test]
 fn zero_parameters_are_refused_by_name_and_can_be_corrected() {
     for (r, name, fix) in [
@@ -62,8 +47,7 @@ fn zero_parameters_are_refused_by_name_and_can_be_corrected() {
         (vr::TORQUE_LIMIT, "torque_limit = 0", 0.5),
         (vr::SAMPLE_PERIOD, "sample_period = 0", 1e-3),
     ] {
-        refused_then_fixed(
-            name,
+        new_instance(name).refused_then_corrected(
             &[(r, 0.0)],
             &[name, "must be finite and > 0"],
             &[(r, fix)],
@@ -74,8 +58,7 @@ fn zero_parameters_are_refused_by_name_and_can_be_corrected() {
 #[test]
 fn an_unstable_sampled_design_is_refused_naming_bandwidth_damping_and_period() {
     // ωb·T = 2π·100·0.004 = 2.51 > 1/0.7 = 1.43.
-    refused_then_fixed(
-        "unstable",
+    new_instance("unstable").refused_then_corrected(
         &[(vr::BANDWIDTH, 100.0), (vr::SAMPLE_PERIOD, 4e-3)],
         &[
             "bandwidth = 100 Hz",
