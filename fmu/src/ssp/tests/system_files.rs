@@ -183,3 +183,74 @@ fn the_repository_s_systems_parse_and_name_workspace_fmus() {
         }
     }
 }
+
+/// Every repository system against the workspace FMUs' own descriptions (no binary needed):
+/// each connection runs from an output to an input fed by nothing else, each literal takes its
+/// variable's type, and each `{ from = … }` names the experiment or a calculated parameter of
+/// another component; so a system such as the servo loop, whose servo's inertia is the plant's
+/// `link_inertia` in torque mode, is checked before anything is packed.
+#[test]
+fn the_repository_s_systems_connect_outputs_to_inputs_and_bind_calculated_values() {
+    let root = crate::build::workspace_root();
+    let descriptions: std::collections::BTreeMap<String, ModelDescription> =
+        crate::build::fmu_packages(&root)
+            .unwrap()
+            .iter()
+            .map(|p| {
+                let xml = std::fs::read_to_string(p.description_path()).unwrap();
+                let md = ModelDescription::parse(&xml).unwrap_or_else(|e| panic!("{e}"));
+                (p.model_identifier().to_string(), md)
+            })
+            .collect();
+    for path in spec::system_files(&spec::systems_dir(&root)).unwrap() {
+        let file = spec::read(&path).unwrap();
+        let what = path.display();
+        let md_of = |component: &str| {
+            let c = file
+                .components
+                .iter()
+                .find(|c| c.name == component)
+                .unwrap_or_else(|| panic!("{what}: no component {component}"));
+            &descriptions[&c.fmu]
+        };
+        let causality = |endpoint: &str| {
+            let (c, v) = endpoint.split_once('.').unwrap();
+            md_of(c)
+                .variable_named(v)
+                .unwrap_or_else(|| panic!("{what}: {endpoint} does not exist"))
+                .causality
+                .clone()
+        };
+        let mut fed = Vec::new();
+        for link in &file.connections {
+            assert_eq!(causality(&link.from), "output", "{what}: {}", link.from);
+            assert_eq!(causality(&link.to), "input", "{what}: {}", link.to);
+            assert!(!fed.contains(&&link.to), "{what}: {} fed twice", link.to);
+            fed.push(&link.to);
+        }
+        for c in &file.components {
+            for (name, value) in &c.parameters {
+                match value.get("from").and_then(toml::Value::as_str) {
+                    Some(source) if source.starts_with("experiment.") => {}
+                    Some(source) => {
+                        assert!(
+                            !source.starts_with(&format!("{}.", c.name)),
+                            "{what}: {}.{name} bound to its own {source}",
+                            c.name
+                        );
+                        assert_eq!(
+                            causality(source),
+                            "calculatedParameter",
+                            "{what}: {}.{name} = {source}",
+                            c.name
+                        );
+                    }
+                    None => {
+                        spec::typed(&descriptions[&c.fmu], name, value)
+                            .unwrap_or_else(|e| panic!("{what}: {}: {e}", c.name));
+                    }
+                }
+            }
+        }
+    }
+}
