@@ -16,6 +16,7 @@ passes through two components thus sees one step of delay.
 import json
 import os
 import subprocess
+import tomllib
 import zipfile
 from pathlib import Path
 
@@ -111,17 +112,40 @@ def plant_only_ssp(fmu_file, tmp_path_factory):
     return out
 
 
-def closed_loop_fmus_present():
+def system_file(name):
+    """systems/<name>.toml as parsed data."""
+    return tomllib.loads((REPO / "systems" / f"{name}.toml").read_text())
+
+
+def packed_system(name):
+    """`cargo fmu ssp --system name`'s archive, or a skip when one of its FMUs is not packed."""
     fmu_dir = _target_dir() / "fmu"
-    return all((fmu_dir / f).is_file() for f in ["FlexibleLinkController.fmu", "MotionProfile.fmu"])
+    missing = [c["fmu"] for c in system_file(name)["component"]
+               if not (fmu_dir / f"{c['fmu']}.fmu").is_file()]
+    if missing:
+        pytest.skip(f"{', '.join(missing)} not packed (cargo fmu build packs them)")
+    cargo_fmu("ssp", "--system", name)
+    return fmu_dir / f"{name}.ssp"
 
 
 @pytest.fixture(scope="session")
 def system_ssp(fmu_file):
-    if not closed_loop_fmus_present():
-        pytest.skip("the controller and motion FMUs are not packed (cargo fmu build packs them)")
-    cargo_fmu("ssp")
-    return _target_dir() / "fmu" / "FlexibleLinkSystem.ssp"
+    return packed_system("FlexibleLinkSystem")
+
+
+#: The closed loops run by libcosim against the in-process replay, each with the outputs
+#: compared: the PPF loop's strain; the servo loop's strain, the hub's angle the servo reads
+#: and the torque it applies.
+CLOSED_LOOPS = {
+    "FlexibleLinkSystem": [("plant", "strain")],
+    "FlexibleLinkServo": [("plant", "strain"), ("plant", "motor_angle"), ("servo", "motor_torque")],
+}
+
+
+@pytest.fixture(scope="session", params=sorted(CLOSED_LOOPS))
+def closed_loop_ssp(request, fmu_file):
+    """(name, archive) of each closed loop of CLOSED_LOOPS, written once a session."""
+    return request.param, packed_system(request.param)
 
 
 def test_plant_only_ssd_validates_against_the_ssp_schema(plant_only_ssp):
@@ -144,6 +168,39 @@ def test_system_ssd_validates_and_has_the_three_connections(system_ssp):
         ("plant", "strain", "controller", "strain"),
         ("controller", "actuator_voltage", "plant", "actuator_voltage"),
     }
+
+
+def test_closed_loop_ssd_validates_and_has_its_file_s_components_and_links(closed_loop_ssp):
+    name, ssp = closed_loop_ssp
+    spec = system_file(name)
+    ssd = read_ssd(str(ssp), validate=True)
+    assert [e.name for e in ssd.system.elements] == [c["name"] for c in spec["component"]]
+    links = {(c.startElement, c.startConnector, c.endElement, c.endConnector)
+             for c in ssd.system.connections}
+    assert links == {(*c["from"].split("."), *c["to"].split(".")) for c in spec["connection"]}
+
+
+def test_servo_loop_binds_the_torque_mode_and_the_plant_s_inertia(tmp_path):
+    """The servo's J is the plant's own link_inertia, read from the plant FMU in torque mode."""
+    ssp = packed_system("FlexibleLinkServo")
+    params = ssd_parameters(ssp)
+    assert params["plant"]["hub_drive"] == 2
+    plant_fmu = ssp_resources(ssp, tmp_path) / "resources" / "FlexibleLinkPiezo.fmu"
+    md = fmpy.read_model_description(str(plant_fmu))
+    [vr] = [v.valueReference for v in md.modelVariables if v.name == "link_inertia"]
+    s = FMU2Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(plant_fmu)),
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="probe")
+    s.instantiate()
+    try:
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        [j] = s.getReal([vr])
+    finally:
+        s.terminate()
+        s.freeInstance()
+    assert j > 0
+    assert params["servo"]["inertia"] == j
 
 
 # ------------------------------------------------------------------ masters
@@ -333,11 +390,13 @@ def test_simulate_ssp_runs_the_plant_alone(plant_only_ssp, tmp_path):
     assert_close(result["plant.strain"][:steps], want, "simulate_ssp vs in-process")
 
 
-def test_libcosim_runs_the_closed_loop(system_ssp, tmp_path):
+def test_libcosim_runs_the_closed_loop(closed_loop_ssp, tmp_path):
+    name, ssp = closed_loop_ssp
     steps = 2000
-    got = libcosim_run(system_ssp, steps, "plant", "strain")
-    want = lockstep(system_ssp, tmp_path, steps, ("plant", "strain"))
-    assert_close(got, want, "libcosim vs in-process")
+    for component, output in CLOSED_LOOPS[name]:
+        got = libcosim_run(ssp, steps, component, output)
+        want = lockstep(ssp, tmp_path / f"{component}_{output}", steps, (component, output))
+        assert_close(got, want, f"{name} {component}.{output}: libcosim vs in-process")
 
 
 def test_simulate_ssp_runs_the_closed_loop(system_ssp, tmp_path):
