@@ -4,8 +4,8 @@ from the Rust crate `run-metrics` the demo uses; and the figures of the studies 
 (1, 2, 6, 8) against what they must satisfy. Everything is read from results.json (the report
 is written from the same results, so nothing here parses report.md).
 
-Every run of studies 3, 4, 5 (every fifth gain) and 7 (the comparison and the authority sweep) is
-recomputed; each figure must agree to 1e-12 relative (the two sum the squares in the same order,
+Every run of studies 3, 4, 5 (every fifth gain), 7 (the comparison and the authority sweep) and
+9 (the servo runs and the prescribed move) is recomputed; each figure must agree to 1e-12 relative (the two sum the squares in the same order,
 so in practice they agree exactly).
 """
 
@@ -92,16 +92,21 @@ def _runs(results: dict):
         yield f"7b {row['set']} {row['rule']} {row['factor']}", row["run"]
     for set_name, run in results["study7"]["authority_open"]:
         yield f"7o {set_name}", run
+    for row in results["study9"]["rows"]:
+        yield f"9 {row['hub_inertia_kg_m2']} {row['ppf']} {row['bandwidth_hz']}", row["run"]
+    for row in results["study9"]["prescribed"]:
+        yield f"9p {row['ppf']}", row["run"]
 
 
 def test_every_study_is_in_the_results(demo):
     _, results = demo
-    counts = {s: 0 for s in ("3", "4", "5", "7", "7b", "7o")}
+    counts = {s: 0 for s in ("3", "4", "5", "7", "7b", "7o", "9", "9p")}
     for label, _ in _runs(results):
         counts[label.split()[0]] += 1
     # 2 profiles × 2 sets × 2 models; 2 sets × (1 + 2 drivers × 3 gains); 2 drivers × 7 gains;
-    # 2 sets × 2 moves × 6 laws; 2 sets × 2 rules × 10 factors; the sweep's open loop per set.
-    assert counts == {"3": 8, "4": 14, "5": 14, "7": 24, "7b": 40, "7o": 2}, counts
+    # 2 sets × 2 moves × 6 laws; 2 sets × 2 rules × 10 factors; the sweep's open loop per set;
+    # 2 hubs × 2 PPF settings × 5 servo bandwidths; the prescribed move with and without PPF.
+    assert counts == {"3": 8, "4": 14, "5": 14, "7": 24, "7b": 40, "7o": 2, "9": 20, "9p": 2}, counts
 
 
 def test_python_metrics_recompute_every_figure_of_every_study(demo):
@@ -110,7 +115,7 @@ def test_python_metrics_recompute_every_figure_of_every_study(demo):
     for label, run in _runs(results):
         _check_run(out, run, label)
         checked += 1
-    assert checked == 102
+    assert checked == 124
 
 
 def test_study_figures_derived_from_the_runs_agree(demo):
@@ -139,7 +144,7 @@ def test_study_figures_derived_from_the_runs_agree(demo):
 
 def test_every_study_has_its_figures(demo):
     _, results = demo
-    missing = [f"study{k}" for k in range(1, 9) if not results.get(f"study{k}")]
+    missing = [f"study{k}" for k in range(1, 10) if not results.get(f"study{k}")]
     assert not missing, missing
 
 

@@ -12,6 +12,7 @@ mod output;
 mod plot;
 mod report;
 mod results;
+mod servo_system;
 mod signal;
 mod sim;
 mod studies;

@@ -1,5 +1,5 @@
 //! `results.json`: the figures of the report, named and with their units, one typed struct per
-//! study (studies 3, 4, 5 and 7 here, beside the runs' figures they share; studies 1, 2, 6 and 8
+//! study (studies 3, 4, 5 and 7 here, beside the runs' figures they share; studies 1, 2, 6, 8 and 9
 //! in their own modules), and the traces the figures are computed from (raw little-endian f64 files under
 //! `traces/`), so that another implementation of the metrics (`flexlink_piezo.metrics`, in
 //! tests/python/test_demo_results.py) can recompute every figure from the same samples.
@@ -13,6 +13,7 @@ pub use crate::studies::campbell::CampbellResults;
 pub use crate::studies::free_vibration::FreeVibrationResults;
 pub use crate::studies::modes::ModesResults;
 pub use crate::studies::paper_numbers::PaperNumbersResults;
+pub use crate::studies::servo::ServoResults;
 use crate::system::LoopTrace;
 use serde::Serialize;
 use std::path::Path;
@@ -42,6 +43,8 @@ pub struct Results {
     pub study7: Option<ControllerResults>,
     /// Study 8, the paper's P-control cut under four readings.
     pub study8: Option<PaperNumbersResults>,
+    /// Study 9, the servo on the torque-driven hub.
+    pub study9: Option<ServoResults>,
 }
 
 impl Results {
@@ -60,6 +63,8 @@ impl Results {
                 ("_hz", "Hz"),
                 ("_rad_s", "rad/s"),
                 ("_rad_s2", "rad/s²"),
+                ("_rad", "rad"),
+                ("_kg_m2", "kg·m²"),
                 ("_microstrain", "µε"),
                 ("strain", "1 (dimensionless; the report prints µε = 1e-6)"),
             ],
@@ -83,6 +88,9 @@ impl Results {
             runs.extend(s.rows.iter().map(|r| &r.run));
             runs.extend(s.authority.iter().map(|r| &r.run));
             runs.extend(s.authority_open.iter().map(|r| &r.1));
+        }
+        if let Some(s) = &self.study9 {
+            runs.extend(s.runs());
         }
         runs
     }

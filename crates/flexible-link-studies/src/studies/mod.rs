@@ -1,5 +1,5 @@
-//! The paper's six studies, a seventh comparing controllers and an eighth testing readings of
-//! the paper's P-control result, each through the packed FMUs (mode shapes excepted: the FMU
+//! The paper's six studies, a seventh comparing controllers, an eighth testing readings of
+//! the paper's P-control result and a ninth putting the motor's position servo in the loop, each through the packed FMUs (mode shapes excepted: the FMU
 //! does not expose them, so study 1 takes them from the `flexible-link-piezo` library). One file per
 //! study (a folder for the two larger ones); this module holds what several share (the parameter
 //! sets' order, the drivers) and runs them in order.
@@ -25,6 +25,7 @@ pub(crate) mod modes;
 mod moves;
 pub mod paper;
 pub(crate) mod paper_numbers;
+pub(crate) mod servo;
 
 use super::report::Report;
 use super::results::Results;
@@ -91,7 +92,7 @@ fn xy(t: &[f64], y: &[f64], scale: f64, t_max: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Runs studies 1–8 and writes `out/report.md`; returns the terminal summary.
+/// Runs studies 1–9 and writes `out/report.md`; returns the terminal summary.
 pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Result<String, String> {
     let mut report = Report::new();
     let mut results = Results::new();
@@ -155,11 +156,23 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
             let study8 = paper_numbers::run(system, &sets, &fast)?;
             paper_numbers::write(&study8, &mut report);
             results.study8 = Some(study8);
+            if beside.join("ServoMotor.fmu").is_file() {
+                progress("study 9: the servo on the torque-driven hub", started);
+                let study9 = servo::run(system, beside, &sets)?;
+                servo::write(&study9, &mut report);
+                results.study9 = Some(study9);
+            } else {
+                let _ = write!(
+                    report,
+                    "## 9. The motor in the loop\n\nStudy 9 not run: `ServoMotor.fmu` is not \
+                     beside the plant's; `cargo fmu build` packs it.\n\n"
+                );
+            }
         }
         Err(e) => {
             let _ = write!(
                 report,
-                "## 4.–8. Control\n\nStudies 4, 5, 7 and 8 not run: the controller and motion \
+                "## 4.–9. Control\n\nStudies 4, 5, 7, 8 and 9 not run: the controller and motion \
                  FMUs are not beside the plant's ({e}); `cargo fmu build` packs all three.\n\n"
             );
         }
