@@ -4,12 +4,21 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleLinkPiezo"
-  guid="{c48beb95-431d-fa3c-0e61-82a8e2080405}"
+  guid="{aeb659fe-3010-a423-cc11-6c95530d2559}"
   description="Finite-element model of a horizontal flexible link on a servo motor, with a piezoelectric actuator near the root and a strain gauge (IMECS 2014 paper, Table I). Input the motor's angular acceleration and the actuator voltage; output the gauge strain."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
+  <ModelExchange
+    modelIdentifier="FlexibleLinkPiezo"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
   <CoSimulation
     modelIdentifier="FlexibleLinkPiezo"
     needsExecutionTool="false"
@@ -73,7 +82,7 @@
     </ScalarVariable>
     <!-- 6 -->
     <ScalarVariable name="motor_speed" valueReference="13" description="Motor angular speed, integrated from motor_acceleration (in torque mode, from the coupled hub and beam equations)" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="5"/>
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="actuator_moment" valueReference="14" description="Bending moment the actuator applies: piezo_constant times the saturated voltage (0 in Model I)" causality="output" variability="continuous">
@@ -247,18 +256,170 @@
     <ScalarVariable name="hub_drive" valueReference="203" description="What drives the hub: 1 = the prescribed motor_acceleration; 2 = torque mode, drive_torque on a hub of inertia hub_inertia with friction hub_friction, motor_angle, motor_speed and hub_acceleration following from the coupled hub and beam equations" causality="parameter" variability="fixed">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="me_modes" valueReference="210" description="Model Exchange: how many of the resting beam's lowest modes are continuous states (the modal_displacement and modal_velocity slots 1..me_modes; the others stay 0 with zero derivative). Co-Simulation integrates every mode and ignores it" causality="parameter" variability="fixed">
+      <Integer min="1" max="10" start="10"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="der(motor_speed)" valueReference="1000" description="Motor angular acceleration as the state equations see it: motor_acceleration (Model Exchange state derivative)" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="6"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="modal_displacement[1]" valueReference="1001" description="Modal coordinate of mode 1 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="modal_displacement[2]" valueReference="1002" description="Modal coordinate of mode 2 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="modal_displacement[3]" valueReference="1003" description="Modal coordinate of mode 3 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="modal_displacement[4]" valueReference="1004" description="Modal coordinate of mode 4 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="modal_displacement[5]" valueReference="1005" description="Modal coordinate of mode 5 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="modal_displacement[6]" valueReference="1006" description="Modal coordinate of mode 6 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="modal_displacement[7]" valueReference="1007" description="Modal coordinate of mode 7 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="modal_displacement[8]" valueReference="1008" description="Modal coordinate of mode 8 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="modal_displacement[9]" valueReference="1009" description="Modal coordinate of mode 9 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="modal_displacement[10]" valueReference="1010" description="Modal coordinate of mode 10 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="modal_velocity[1]" valueReference="1011" description="Rate of modal_displacement[1] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="52"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="modal_velocity[2]" valueReference="1012" description="Rate of modal_displacement[2] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="53"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="modal_velocity[3]" valueReference="1013" description="Rate of modal_displacement[3] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="54"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="modal_velocity[4]" valueReference="1014" description="Rate of modal_displacement[4] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="55"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="modal_velocity[5]" valueReference="1015" description="Rate of modal_displacement[5] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="56"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="modal_velocity[6]" valueReference="1016" description="Rate of modal_displacement[6] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="57"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="modal_velocity[7]" valueReference="1017" description="Rate of modal_displacement[7] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="58"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="modal_velocity[8]" valueReference="1018" description="Rate of modal_displacement[8] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="59"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="modal_velocity[9]" valueReference="1019" description="Rate of modal_displacement[9] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="60"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="modal_velocity[10]" valueReference="1020" description="Rate of modal_displacement[10] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="61"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="der(modal_velocity[1])" valueReference="1021" description="Modal acceleration of mode 1: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="62"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="der(modal_velocity[2])" valueReference="1022" description="Modal acceleration of mode 2: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="63"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="der(modal_velocity[3])" valueReference="1023" description="Modal acceleration of mode 3: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="64"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="der(modal_velocity[4])" valueReference="1024" description="Modal acceleration of mode 4: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="65"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="der(modal_velocity[5])" valueReference="1025" description="Modal acceleration of mode 5: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="66"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="der(modal_velocity[6])" valueReference="1026" description="Modal acceleration of mode 6: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="67"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="der(modal_velocity[7])" valueReference="1027" description="Modal acceleration of mode 7: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="68"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="der(modal_velocity[8])" valueReference="1028" description="Modal acceleration of mode 8: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="69"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="der(modal_velocity[9])" valueReference="1029" description="Modal acceleration of mode 9: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="70"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="der(modal_velocity[10])" valueReference="1030" description="Modal acceleration of mode 10: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="71"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="3" dependencies=""/>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
+      <Unknown index="3" dependencies="52 53 54 55 56 57 58 59 60 61" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="4" dependencies="52 53 54 55 56 57 58 59 60 61" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="5" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="6" dependencies="6" dependenciesKind="dependent"/>
       <Unknown index="7" dependencies="2" dependenciesKind="dependent"/>
-      <Unknown index="42" dependencies="1 2 46" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="43" dependencies="1 2 46" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="47" dependencies="1 2 46" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="42" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="6" dependencies="6" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="62" dependenciesKind="dependent"/>
+      <Unknown index="63" dependencies="63" dependenciesKind="dependent"/>
+      <Unknown index="64" dependencies="64" dependenciesKind="dependent"/>
+      <Unknown index="65" dependencies="65" dependenciesKind="dependent"/>
+      <Unknown index="66" dependencies="66" dependenciesKind="dependent"/>
+      <Unknown index="67" dependencies="67" dependenciesKind="dependent"/>
+      <Unknown index="68" dependencies="68" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="69" dependenciesKind="dependent"/>
+      <Unknown index="70" dependencies="70" dependenciesKind="dependent"/>
+      <Unknown index="71" dependencies="71" dependenciesKind="dependent"/>
+      <Unknown index="72" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 63" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 64" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 66" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 68" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="3" dependencies=""/>
       <Unknown index="4" dependencies=""/>
@@ -274,6 +435,37 @@
       <Unknown index="43" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 35 36 38 39 44 46 48 49"/>
       <Unknown index="45" dependencies="13 16 18 20 21 23 25 26 28 30"/>
       <Unknown index="47" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 35 36 38 39 44 46 48 49"/>
+      <Unknown index="51" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -12,10 +12,13 @@
 
 pub use flexible_link_model as model;
 
+pub mod exchange;
 pub mod fields;
+pub mod params;
 pub mod plant;
 
 pub use fmi2_export::{Causality, Description, Start, Type, Variability, Variable};
+pub use params::{PlantParameters, MODAL_SLOTS};
 pub use plant::{Plant, PlantOutputs, PlantSnapshot};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
@@ -23,7 +26,7 @@ include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 /// The first bytes of the plant's serialized FMU states.
 pub const STATE_MAGIC: [u8; 8] = *b"FLPZSTAT";
 /// Bump when [`PlantSnapshot`] changes: older bytes are then refused rather than misread.
-pub const STATE_FORMAT_VERSION: u32 = 3;
+pub const STATE_FORMAT_VERSION: u32 = 4;
 
 /// The plant's FMU states as bytes (the format of `fmi2SerializeFMUstate`).
 pub mod state {

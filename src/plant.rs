@@ -9,19 +9,18 @@ use fmi2_export::{
 use serde::{Deserialize, Serialize};
 
 use crate::fields::FIELDS;
-use crate::model::{
-    FlexibleLink, Inputs, LinkState, Outputs, Parameters, StepError, SOFTENING_MARGIN,
-};
+use crate::model::{FlexibleLink, Inputs, LinkState, Outputs, StepError, SOFTENING_MARGIN};
+pub use crate::params::PlantParameters;
 
 /// The plant FMU's model.
 #[derive(Default)]
 pub struct Plant {
-    params: Parameters,
+    pub(crate) params: PlantParameters,
     /// Input values at the current time and their rates (fmi2SetRealInputDerivatives).
-    inputs: Inputs,
+    pub(crate) inputs: Inputs,
     /// Built at fmi2ExitInitializationMode, or earlier when an output or calculated parameter
     /// is read in initialization mode; dropped when a fixed parameter changes before that.
-    link: Option<FlexibleLink>,
+    pub(crate) link: Option<FlexibleLink>,
     /// natural_frequency[1..5], computed once per built model (they need an eigen-analysis).
     frequencies: Option<Vec<f64>>,
     /// Whether this run has logged that the hub speed came near a mode's divergence: the
@@ -47,7 +46,7 @@ pub struct PlantOutputs {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlantSnapshot {
     /// The parameters.
-    pub params: Parameters,
+    pub params: PlantParameters,
     /// The inputs and their rates.
     pub inputs: Inputs,
     /// None before the model is built (instantiated or initialization mode).
@@ -57,7 +56,7 @@ pub struct PlantSnapshot {
 impl Plant {
     /// The model for the current parameters, built now if need be. A parameter the model
     /// cannot run with is refused here with its name and value.
-    fn link(&mut self, ctx: &Context) -> Outcome<&mut FlexibleLink> {
+    pub(crate) fn link(&mut self, ctx: &Context) -> Outcome<&mut FlexibleLink> {
         if self.link.is_none() {
             let link = FlexibleLink::new(&self.params)
                 .map_err(|e| Failure::Refused(format!("invalid parameter: {e}")))?;
@@ -69,6 +68,35 @@ impl Plant {
             self.frequencies = None;
         }
         Ok(self.link.as_mut().expect("just built"))
+    }
+
+    /// Warns, once per run, when the hub speed at time `t` came near a mode's divergence.
+    fn warn_softening(&mut self, ctx: &Context, t: f64) {
+        if self.softening_warned {
+            return;
+        }
+        let Some(link) = self.link.as_ref() else {
+            return;
+        };
+        if let Some(m) = link.softened_mode(link.state().motor_speed) {
+            self.softening_warned = true;
+            ctx.log(
+                Category::Warning,
+                &format!(
+                    "at t = {} s the motor speed {:.6} rad/s is within {:.0} % of mode {}'s \
+                     divergence speed ω{} = {:.6} rad/s: without geometric_stiffening the \
+                     rotating frame's softening −θ̇²M makes that mode diverge at |θ̇| = ω{}; \
+                     set geometric_stiffening = true, or keep the speed lower",
+                    t,
+                    m.motor_speed,
+                    100.0 * SOFTENING_MARGIN,
+                    m.mode,
+                    m.mode,
+                    m.divergence_speed,
+                    m.mode,
+                ),
+            );
+        }
     }
 
     /// natural_frequency[k] for k = 1..=5 (0 for a mode that does not exist or diverged).
@@ -89,7 +117,7 @@ impl Plant {
     /// Takes new parameter values: before initialisation ends they are stored (and checked at
     /// fmi2ExitInitializationMode); afterwards the model retunes, refusing what it cannot
     /// honour.
-    fn commit_params(&mut self, ctx: &Context, params: Parameters) -> Outcome {
+    fn commit_params(&mut self, ctx: &Context, params: PlantParameters) -> Outcome {
         if params == self.params {
             return Ok(());
         }
@@ -118,12 +146,12 @@ impl Model for Plant {
     const STATE_MAGIC: [u8; 8] = crate::STATE_MAGIC;
     const STATE_FORMAT_VERSION: u32 = crate::STATE_FORMAT_VERSION;
     const FIELDS: Fields<Self> = FIELDS;
-    type Parameters = Parameters;
+    type Parameters = PlantParameters;
     type Inputs = Inputs;
     type Outputs = PlantOutputs;
     type Snapshot = PlantSnapshot;
 
-    fn parameters(&mut self) -> &mut Parameters {
+    fn parameters(&mut self) -> &mut PlantParameters {
         &mut self.params
     }
 
@@ -151,7 +179,7 @@ impl Model for Plant {
     fn take(
         &mut self,
         ctx: &Context,
-        params: Option<Parameters>,
+        params: Option<PlantParameters>,
         inputs: Option<Inputs>,
     ) -> Outcome {
         if let Some(params) = params {
@@ -164,7 +192,8 @@ impl Model for Plant {
     }
 
     fn exit_initialization(&mut self, ctx: &Context) -> Outcome {
-        self.link(ctx).map(|_| ())
+        self.link(ctx)?;
+        self.check_exchange(ctx)
     }
 
     fn do_step(&mut self, ctx: &Context, t: f64, h: f64) -> Outcome {
@@ -180,27 +209,7 @@ impl Model for Plant {
                 )))
             }
         }
-        if !self.softening_warned {
-            if let Some(m) = link.softened_mode(link.state().motor_speed) {
-                self.softening_warned = true;
-                ctx.log(
-                    Category::Warning,
-                    &format!(
-                        "at t = {} s the motor speed {:.6} rad/s is within {:.0} % of mode {}'s \
-                         divergence speed ω{} = {:.6} rad/s: without geometric_stiffening the \
-                         rotating frame's softening −θ̇²M makes that mode diverge at |θ̇| = ω{}; \
-                         set geometric_stiffening = true, or keep the speed lower",
-                        t + h,
-                        m.motor_speed,
-                        100.0 * SOFTENING_MARGIN,
-                        m.mode,
-                        m.mode,
-                        m.divergence_speed,
-                        m.mode,
-                    ),
-                );
-            }
-        }
+        self.warn_softening(ctx, t + h);
         // The inputs are a first-order Taylor series valid until the master sets them again.
         let mut start = inputs;
         for (_, f) in FIELDS {
@@ -221,9 +230,10 @@ impl Model for Plant {
             inputs: self.inputs,
             // In initialization mode a model built early has not moved yet: it is rebuilt.
             link: match ctx.phase() {
-                Phase::StepComplete | Phase::Terminated => {
-                    self.link.as_ref().map(|l| l.state().clone())
-                }
+                Phase::StepComplete
+                | Phase::Terminated
+                | Phase::EventMode
+                | Phase::ContinuousTimeMode => self.link.as_ref().map(|l| l.state().clone()),
                 _ => None,
             },
         }
@@ -265,7 +275,10 @@ impl Model for Plant {
                 "serialized state has a non-finite parameter or input ({x})"
             ));
         }
-        let built = matches!(s.phase, Phase::StepComplete | Phase::Terminated);
+        let built = matches!(
+            s.phase,
+            Phase::StepComplete | Phase::Terminated | Phase::EventMode | Phase::ContinuousTimeMode
+        );
         if built != s.link.is_some() {
             return refuse(format!(
                 "serialized state is inconsistent (phase {:?})",
@@ -273,6 +286,29 @@ impl Model for Plant {
             ));
         }
         Ok(())
+    }
+
+    fn continuous_states(&mut self, ctx: &Context, x: &mut [f64]) -> Outcome {
+        self.exchange_states(ctx, x)
+    }
+
+    fn set_continuous_states(&mut self, ctx: &Context, x: &[f64]) -> Outcome {
+        self.set_exchange_states(ctx, x)
+    }
+
+    fn nominals(&mut self, ctx: &Context, nominal: &mut [f64]) -> Outcome {
+        self.exchange_nominals(ctx, nominal)
+    }
+
+    fn derivatives(&mut self, ctx: &Context, dx: &mut [f64]) -> Outcome {
+        self.exchange_derivatives(ctx, dx)
+    }
+
+    /// The softening warning of Co-Simulation's steps, at an accepted integrator step; never
+    /// an event.
+    fn completed_integrator_step(&mut self, ctx: &Context) -> Outcome<bool> {
+        self.warn_softening(ctx, ctx.time());
+        Ok(false)
     }
 }
 
@@ -286,7 +322,7 @@ fn restore_link(link: &mut Option<FlexibleLink>, s: &PlantSnapshot) -> Outcome<b
     };
     let refused = |e: String| Failure::Refused(format!("cannot restore the FMU state: {e}"));
     if let Some(l) = link.as_mut() {
-        if l.parameters() == &s.params {
+        if l.parameters() == &s.params.model {
             l.set_state(state.clone())
                 .map_err(|e| refused(e.to_string()))?;
             return Ok(true);

@@ -113,7 +113,7 @@ fn a_diverging_step_is_an_error() {
 }
 
 #[test]
-fn instantiate_refuses_a_wrong_guid_and_model_exchange() {
+fn instantiate_refuses_a_wrong_guid_and_takes_model_exchange() {
     let msgs = Fmu::try_instantiate("x", "{00000000-0000-0000-0000-000000000000}", c"", true)
         .err()
         .expect("a wrong GUID is refused");
@@ -137,12 +137,9 @@ fn instantiate_refuses_a_wrong_guid_and_model_exchange() {
             0,
         )
     };
-    assert!(c.is_null());
-    let msgs = recorder::messages(&name);
-    assert!(
-        msgs.iter().any(|m| m.text.contains("Co-Simulation only")),
-        "{msgs:?}"
-    );
+    // The description declares <ModelExchange>: the instance is made.
+    assert!(!c.is_null(), "{:?}", recorder::messages(&name));
+    unsafe { fmi2FreeInstance(c) };
 }
 
 #[test]

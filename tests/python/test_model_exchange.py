@@ -21,7 +21,7 @@ from fmpy.fmi2 import (
 )
 from fmpy.validation import validate_fmu
 
-from conftest import REPO
+from conftest import REPO, cycloidal_acceleration
 from test_every_fmu import MODELS, packed  # noqa: F401 (packed is a fixture)
 
 H = 1e-3
@@ -110,3 +110,53 @@ def test_the_readme_model_exchange_example_runs(packed, monkeypatch, capsys):
     m = re.search(r"Model Exchange vs Co-Simulation: (\S+) rad/s2", capsys.readouterr().out)
     assert m
     assert float(m.group(1)) < 1e-7
+
+
+def held_table(t, a):
+    """An fmpy input table of `a` held over each interval of `t`: a pair of rows at every
+    interior instant, which fmpy's Model Exchange loop takes for an input event, setting the
+    new value there and restarting CVode. (A table fmpy interpolates is set only at output
+    points and read by CVode past them, so the two interfaces would see different inputs.)"""
+    rows = [(t[k + j], a[k]) for k in range(len(t) - 1) for j in (0, 1)]
+    return np.array(rows, dtype=[("time", float), ("motor_acceleration", float)])
+
+
+def plant_co_simulation(slave, names, move, stop):
+    """The plant's Co-Simulation run at 1 ms under theta'' held over each step at the move's
+    value at its start (fmi2SetReal resets the input's rate to 0): the input of
+    `held_table`."""
+    s = slave()
+    s.init(stop_time=stop)
+    f = s.fmu
+    n = int(round(stop / H))
+    t = np.arange(n + 1) * H
+    a = move(t)
+    out = [names["strain"], names["motor_angle"]]
+    rows = [f.getReal(out)]
+    for k in range(n):
+        f.setReal([names["motor_acceleration"]], [a[k]])
+        f.doStep(t[k], H)
+        rows.append(f.getReal(out))
+    return t, np.array(rows).T
+
+
+def test_plant_model_exchange_agrees_with_co_simulation(fmu_file, slave, vr):
+    """The plant's states integrated by CVode (1e-9) against its own Co-Simulation steps, on
+    the cycloidal quarter turn in 0.5 s followed for 2 s: the gauge strain within 1e-4 of its
+    peak (Model Exchange keeps the ten lowest modes, Co-Simulation every mode: docs/MODEL.md
+    measures that truncation below 1e-4 of the peak)."""
+    stop = 2.0
+    t, (strain_cs, angle_cs) = plant_co_simulation(slave, vr, cycloidal_acceleration, stop)
+    signals = held_table(t, cycloidal_acceleration(t))
+    me = fmpy.simulate_fmu(str(fmu_file), fmi_type="ModelExchange", solver="CVode",
+                           relative_tolerance=1e-9, stop_time=stop, output_interval=H,
+                           input=signals, output=["strain", "motor_angle"], record_events=False)
+    assert len(me) == len(t)
+    assert np.allclose(me["time"], t, rtol=0, atol=1e-12)
+    peak = np.max(np.abs(strain_cs))
+    assert peak > 1e-5
+    gap = np.max(np.abs(me["strain"] - strain_cs)) / peak
+    print(f"plant Model Exchange vs Co-Simulation: max |strain gap| / peak = {gap:.3e}")
+    assert gap <= 1e-4
+    # theta is the held input integrated twice in both: CVode's error alone.
+    assert np.max(np.abs(me["motor_angle"] - angle_cs)) <= 1e-7

@@ -21,8 +21,10 @@ pub struct SerializedState {
     pub start_time: f64,
     /// The stop time, if the master defined one.
     pub stop_time: Option<f64>,
-    /// Every parameter.
+    /// Every parameter of the model.
     pub params: Parameters,
+    /// The plant's own parameter, how many modes Model Exchange makes states.
+    pub me_modes: i32,
     /// The inputs last set.
     pub inputs: Inputs,
     /// The model's dynamic state, once the model is built.

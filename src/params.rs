@@ -1,0 +1,49 @@
+//! The plant's parameters: the model's [`Parameters`] and `me_modes`, the one parameter that
+//! is the FMU's rather than the model's (how many modes Model Exchange makes states).
+
+use std::ops::{Deref, DerefMut};
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::Parameters;
+
+/// The most modes Model Exchange can make states: the description's fixed number of modal
+/// slots (`modal_displacement[1..10]`, `modal_velocity[1..10]`). Ten is the smallest count
+/// whose gauge strain is within 1e-4 of the peak of every mode's (docs/MODEL.md, Modal
+/// truncation).
+pub const MODAL_SLOTS: usize = 10;
+
+/// The parameters as the master sets them. They read as the model's [`Parameters`] (through
+/// `Deref`), so the field table and the model take them as they are.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlantParameters {
+    /// The model's parameters.
+    pub model: Parameters,
+    /// How many of the lowest modes are Model Exchange states, 1..=[`MODAL_SLOTS`] (the glue
+    /// checks the declared range; the mesh's mode count is checked at
+    /// fmi2ExitInitializationMode). Co-Simulation integrates every mode and ignores it.
+    pub me_modes: i32,
+}
+
+impl Default for PlantParameters {
+    fn default() -> Self {
+        PlantParameters {
+            model: Parameters::default(),
+            me_modes: MODAL_SLOTS as i32,
+        }
+    }
+}
+
+impl Deref for PlantParameters {
+    type Target = Parameters;
+
+    fn deref(&self) -> &Parameters {
+        &self.model
+    }
+}
+
+impl DerefMut for PlantParameters {
+    fn deref_mut(&mut self) -> &mut Parameters {
+        &mut self.model
+    }
+}
