@@ -1,7 +1,8 @@
 //! FlexibleLinkPiezo: the flexible link manipulator's beam model ([`model`], the
-//! `flexible-link-model` crate) exported as an FMI 2.0 Co-Simulation FMU through the project's
-//! generic glue (`fmi2-export`). The plant is the [`Plant`] model over a [field
-//! table](fields); it adds no physics.
+//! `flexible-link-model` crate) exported as an FMI 2.0 Co-Simulation and Model Exchange FMU
+//! through the project's generic glue (`fmi2-export`). The plant is the [`Plant`] model over a
+//! [field table](fields), its Model Exchange states and derivatives in [`exchange`]; it adds no
+//! physics.
 //!
 //! The crate root is the FMU's surface for Rust callers (the tests, the in-process master):
 //! the exported `fmi2…` functions, the value-reference constants [`vr`], the [`GUID`] and the
