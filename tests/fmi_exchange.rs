@@ -18,6 +18,11 @@ const H: f64 = 1e-3;
 
 /// A Model Exchange instance initialised with `me_modes`, in continuous-time mode at t = 0.
 fn me(name: &str, me_modes: i32) -> Fmu {
+    me_with(name, me_modes, |_| {})
+}
+
+/// [`me`], with `setup` called on the instance before it is initialised.
+fn me_with(name: &str, me_modes: i32, setup: impl Fn(&Fmu)) -> Fmu {
     let f = Fmu::try_instantiate_as(
         &FUNCTIONS,
         fmi2Type_fmi2ModelExchange,
@@ -28,6 +33,7 @@ fn me(name: &str, me_modes: i32) -> Fmu {
     )
     .unwrap_or_else(|log| panic!("{log:?}"));
     assert_eq!(f.set_integer(vr::ME_MODES, me_modes), OK);
+    setup(&f);
     assert_eq!(f.initialise(&[]), OK, "{}", f.log());
     assert_eq!(f.event_iteration(), None, "the plant has no time events");
     assert_eq!(f.enter_continuous_time_mode(), OK);
@@ -44,8 +50,35 @@ fn rates(f: &Fmu, t: f64, x: &[f64], accel: f64) -> Vec<f64> {
     dx
 }
 
+/// Sets a case's stiffening and the voltage held through the run, before initialisation.
+fn configure(f: &Fmu, stiffening: bool, voltage: f64) {
+    assert_eq!(f.set_boolean(vr::GEOMETRIC_STIFFENING, stiffening), OK);
+    assert_eq!(f.set_real(vr::ACTUATOR_VOLTAGE, voltage), OK);
+}
+
 #[test]
 fn rk4_on_the_states_follows_co_simulation_on_the_cycloidal_move() {
+    // The paper's model, then with stiffening: within 1e-4 of the peak strain, the ten
+    // modes' truncation (2.1e-5 and 2.3e-5 measured).
+    for stiffening in [false, true] {
+        let strain_gap = rk4_against_co_simulation(stiffening, 0.0);
+        assert!(
+            strain_gap <= 1e-4,
+            "stiffening {stiffening}: {strain_gap:e}"
+        );
+    }
+    // A voltage beyond the driver's 150 V, held: both interfaces saturate it (unsaturated, the
+    // moment would be 2.7 times Co-Simulation's). The actuator's moment pair bends the beam
+    // locally, near the gauge, where ten modes leave 6.3e-2 of the peak strain out
+    // (docs/MODEL.md, section Model Exchange).
+    let strain_gap = rk4_against_co_simulation(false, 400.0);
+    assert!(strain_gap <= 0.1, "400 V: {strain_gap:e}");
+}
+
+/// The largest strain gap of an RK4 run of the states against Co-Simulation, over the peak
+/// strain; asserts the tip deflection's and θ's agreement.
+fn rk4_against_co_simulation(stiffening: bool, voltage: f64) -> f64 {
+    let case = format!("stiffening {stiffening}, {voltage} V");
     let profile = Profile::new(Shape::Cycloidal, FRAC_PI_2, 0.5, 0.0).expect("a valid move");
     let steps = 600; // 0.6 s: the move and the ring-down after it.
     let a: Vec<f64> = (0..=steps)
@@ -54,6 +87,7 @@ fn rk4_on_the_states_follows_co_simulation_on_the_cycloidal_move() {
     let outputs = [vr::STRAIN, vr::TIP_DEFLECTION, vr::MOTOR_ANGLE];
 
     let cs = Fmu::instantiate(&FUNCTIONS, GUID, "cs");
+    configure(&cs, stiffening, voltage);
     cs.init();
     let mut cs_rows = vec![cs.get_reals(&outputs)];
     for (k, &ak) in a.iter().enumerate().take(steps) {
@@ -64,7 +98,7 @@ fn rk4_on_the_states_follows_co_simulation_on_the_cycloidal_move() {
 
     // RK4 with 20 steps per input segment: h ω is 0.75 for the tenth mode (ω ≈ 1.5e4
     // rad/s), inside RK4's stability, and its error is far below the truncation's.
-    let f = me("rk4", 10);
+    let f = me_with("rk4", 10, |f| configure(f, stiffening, voltage));
     let (_, mut x) = f.continuous_states(N);
     let sub = 20;
     let h = H / sub as f64;
@@ -91,21 +125,37 @@ fn rk4_on_the_states_follows_co_simulation_on_the_cycloidal_move() {
         }
     }
     let peak = |i: usize| cs_rows.iter().map(|r| r[i].abs()).fold(0.0, f64::max);
-    assert!(peak(0) > 1e-5, "the move bends the link");
-    // Ten modes against every mode: docs/MODEL.md measures the truncation below 1e-4.
-    assert!(
-        worst[0] <= 1e-4 * peak(0),
-        "strain: {} of {}",
-        worst[0],
-        peak(0)
+    assert!(peak(0) > 1e-5, "{case}: the move bends the link");
+    println!(
+        "{case}: strain gap {:.2e} of the peak, tip {:.2e}, angle {:.1e} rad",
+        worst[0] / peak(0),
+        worst[1] / peak(1),
+        worst[2]
     );
-    assert!(
-        worst[1] <= 1e-4 * peak(1),
-        "tip: {} of {}",
-        worst[1],
-        peak(1)
-    );
-    assert!(worst[2] <= 1e-9, "motor angle: {}", worst[2]);
+    let tip = if voltage == 0.0 { 1e-4 } else { 1e-3 };
+    assert!(worst[1] <= tip * peak(1), "{case}: tip");
+    assert!(worst[2] <= 1e-9, "{case}: motor angle");
+    worst[0] / peak(0)
+}
+
+#[test]
+fn the_modal_forcing_is_the_saturated_moment_pair() {
+    // At rest (q = q' = 0, no hub motion) q'' is the moment pair alone: linear in the voltage
+    // up to the driver's limit, the limit's beyond it.
+    let f = me("moment", 10);
+    let at = |volts: f64| {
+        assert_eq!(f.set_real(vr::ACTUATOR_VOLTAGE, volts), OK);
+        rates(&f, 0.0, &[0.0; N], 0.0)
+    };
+    let (d50, d100, d150, d400) = (at(50.0), at(100.0), at(150.0), at(400.0));
+    assert!(d100[12].abs() > 0.0, "the actuator loads mode 1");
+    for i in 12..N {
+        assert!(
+            (d100[i] - 2.0 * d50[i]).abs() <= 1e-12 * d100[i].abs(),
+            "state {i}"
+        );
+        assert_eq!(d400[i], d150[i], "state {i}: saturated at 150 V");
+    }
 }
 
 #[test]
@@ -138,7 +188,7 @@ fn slots_past_me_modes_stay_zero_with_zero_derivative() {
 }
 
 #[test]
-fn torque_mode_and_too_many_modes_are_refused_at_initialisation() {
+fn torque_mode_and_me_modes_out_of_range_are_refused() {
     let f = Fmu::try_instantiate_as(
         &FUNCTIONS,
         fmi2Type_fmi2ModelExchange,
