@@ -1,6 +1,7 @@
 //! The plant in Model Exchange, in process: its states integrated by RK4 against its own
 //! Co-Simulation steps on the cycloidal move (the same θ̈ in both, held over each 1 ms), the
-//! inactive modal slots, the refusals (torque mode, a diverged state) and the FMU state.
+//! saturated moment pair, the inactive modal slots, the refusals (torque mode, a diverged
+//! state), an FMU state and the softening warning.
 
 use std::f64::consts::FRAC_PI_2;
 
@@ -233,4 +234,34 @@ fn an_fmu_state_keeps_the_continuous_states() {
     assert_eq!(f.set_state(s), OK, "{}", f.log());
     assert_eq!(f.continuous_states(N).1, x.to_vec());
     f.free_state(s);
+}
+
+#[test]
+fn the_softening_warning_comes_once_at_an_accepted_integrator_step() {
+    let f = me("soft", 10);
+    let omega1 = 2.0 * std::f64::consts::PI * f.get_real(vr::NATURAL_FREQUENCY_1);
+    let warnings = || {
+        f.messages()
+            .into_iter()
+            .filter(|m| m.level == log::Level::Warn)
+            .map(|m| m.text)
+            .collect::<Vec<_>>()
+    };
+    let mut x = [0.0; N];
+    x[1] = 0.8 * omega1; // outside the 10 % margin: no warning
+    assert_eq!(f.set_time(0.2), OK);
+    assert_eq!(f.set_continuous_states(&x), OK);
+    assert_eq!(f.completed_integrator_step(), (OK, false));
+    assert!(warnings().is_empty(), "{:?}", warnings());
+    x[1] = 0.95 * omega1;
+    assert_eq!(f.set_time(0.25), OK);
+    assert_eq!(f.set_continuous_states(&x), OK);
+    assert_eq!(f.completed_integrator_step(), (OK, false), "never an event");
+    assert_eq!(f.completed_integrator_step(), (OK, false));
+    let w = warnings();
+    assert_eq!(w.len(), 1, "once: {w:?}");
+    assert!(
+        w[0].contains("at t = 0.25 s") && w[0].contains("mode 1"),
+        "{w:?}"
+    );
 }
