@@ -1,7 +1,8 @@
 //! FlexibleLinkPiezo: the flexible link manipulator's beam model ([`model`], the
-//! `flexible-link-model` crate) exported as an FMI 2.0 Co-Simulation FMU through the project's
-//! generic glue (`fmi2-export`). The plant is the [`Plant`] model over a [field
-//! table](fields); it adds no physics.
+//! `flexible-link-model` crate) exported as an FMI 2.0 Co-Simulation and Model Exchange FMU
+//! through the project's generic glue (`fmi2-export`). The plant is the [`Plant`] model over a
+//! [field table](fields), its Model Exchange states and derivatives in [`exchange`]; it adds no
+//! physics.
 //!
 //! The crate root is the FMU's surface for Rust callers (the tests, the in-process master):
 //! the exported `fmi2…` functions, the value-reference constants [`vr`], the [`GUID`] and the
@@ -12,10 +13,13 @@
 
 pub use flexible_link_model as model;
 
+pub mod exchange;
 pub mod fields;
+pub mod params;
 pub mod plant;
 
 pub use fmi2_export::{Causality, Description, Start, Type, Variability, Variable};
+pub use params::{PlantParameters, MODAL_SLOTS};
 pub use plant::{Plant, PlantOutputs, PlantSnapshot};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
@@ -23,7 +27,7 @@ include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 /// The first bytes of the plant's serialized FMU states.
 pub const STATE_MAGIC: [u8; 8] = *b"FLPZSTAT";
 /// Bump when [`PlantSnapshot`] changes: older bytes are then refused rather than misread.
-pub const STATE_FORMAT_VERSION: u32 = 3;
+pub const STATE_FORMAT_VERSION: u32 = 4;
 
 /// The plant's FMU states as bytes (the format of `fmi2SerializeFMUstate`).
 pub mod state {
