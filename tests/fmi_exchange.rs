@@ -24,15 +24,7 @@ fn me(name: &str, me_modes: i32) -> Fmu {
 
 /// [`me`], with `setup` called on the instance before it is initialised.
 fn me_with(name: &str, me_modes: i32, setup: impl Fn(&Fmu)) -> Fmu {
-    let f = Fmu::try_instantiate_as(
-        &FUNCTIONS,
-        fmi2Type_fmi2ModelExchange,
-        name,
-        GUID,
-        c"",
-        false,
-    )
-    .unwrap_or_else(|log| panic!("{log:?}"));
+    let f = Fmu::instantiate_model_exchange(&FUNCTIONS, GUID, name);
     assert_eq!(f.set_integer(vr::ME_MODES, me_modes), OK);
     setup(&f);
     assert_eq!(f.initialise(&[]), OK, "{}", f.log());

@@ -114,17 +114,9 @@ impl<'a> ServoSystem<'a> {
             servo_values.push(("torque_limit", Value::Real(limit)));
         }
         let mut servo = self.servo.start("servo_motor", &servo_values, stop)?;
-        let mut motion = sys.motion.start(
-            "servo_motion",
-            &[
-                ("profile", Value::Integer(case.motion.profile)),
-                ("angle", Value::Real(case.motion.angle)),
-                ("duration", Value::Real(case.motion.duration)),
-                ("start_time", Value::Real(0.0)),
-                ("communication_step", Value::Real(h)),
-            ],
-            stop,
-        )?;
+        let mut motion = sys
+            .motion
+            .start("servo_motion", &case.motion.start_values(h), stop)?;
         let mut ctrl = match &case.controller {
             Some(values) => {
                 let mut all = vec![

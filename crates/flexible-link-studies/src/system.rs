@@ -50,6 +50,17 @@ impl Move {
         motion_laws::Profile::new(shape, self.angle, self.duration, 0.0)
             .map_err(|e| format!("Move::closed_form ({}): {e}", self.key))
     }
+
+    /// The MotionProfile FMU's start values for this move, starting at t = 0, stepped at `h`.
+    pub fn start_values(&self, h: f64) -> Vec<(&'static str, Value)> {
+        vec![
+            ("profile", Value::Integer(self.profile)),
+            ("angle", Value::Real(self.angle)),
+            ("duration", Value::Real(self.duration)),
+            ("start_time", Value::Real(0.0)),
+            ("communication_step", Value::Real(h)),
+        ]
+    }
 }
 
 /// One loop run: the plant's set, the move, the controller's start values (None: open loop)
@@ -196,17 +207,9 @@ impl<'a> System<'a> {
         let steps = (case.duration / h - 1e-9).ceil() as usize;
         let stop = steps as f64 * h + 0.5 * h;
         let mut plant = self.start_plant(case, stop)?;
-        let mut motion = self.motion.start(
-            "loop_motion",
-            &[
-                ("profile", Value::Integer(case.motion.profile)),
-                ("angle", Value::Real(case.motion.angle)),
-                ("duration", Value::Real(case.motion.duration)),
-                ("start_time", Value::Real(0.0)),
-                ("communication_step", Value::Real(h)),
-            ],
-            stop,
-        )?;
+        let mut motion = self
+            .motion
+            .start("loop_motion", &case.motion.start_values(h), stop)?;
         let mut ctrl = match &case.controller {
             Some(v) => Some(self.start_controller(
                 v,

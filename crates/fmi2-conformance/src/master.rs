@@ -95,6 +95,15 @@ impl Fmu {
             .unwrap_or_else(|log| panic!("fmi2Instantiate({prefix}) refused: {log:?}"))
     }
 
+    /// fmi2Instantiate as Model Exchange (not visible, logging off) under a unique name made
+    /// from `prefix`; panics with the FMU's messages if it refused.
+    pub fn instantiate_model_exchange(api: &'static Functions, guid: &str, prefix: &str) -> Fmu {
+        Self::try_instantiate_as(api, fmi2Type_fmi2ModelExchange, prefix, guid, c"", false)
+            .unwrap_or_else(|log| {
+                panic!("fmi2Instantiate({prefix}, ModelExchange) refused: {log:?}")
+            })
+    }
+
     /// Setup (t = 0, no stop time), enter and exit initialisation; asserts each is fmi2OK.
     pub fn init(&self) {
         assert_eq!(self.initialise(&[]), OK, "{:?}", self.messages());

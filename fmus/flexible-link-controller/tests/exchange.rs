@@ -7,21 +7,12 @@ use control_laws::{Controller, ControllerParameters, Law};
 use flexible_link_controller::description::{vr, GUID};
 use flexible_link_controller::*;
 use fmi2_conformance::{in_process_functions, Fmu, Functions, OK};
-use fmi2_export::fmi_sys::fmi2::fmi2Type_fmi2ModelExchange;
 
 static FUNCTIONS: Functions = in_process_functions!();
 
 /// A Model Exchange instance with `law`, initialised (now in event mode at t = 0).
 fn me(name: &str, law: i32) -> Fmu {
-    let f = Fmu::try_instantiate_as(
-        &FUNCTIONS,
-        fmi2Type_fmi2ModelExchange,
-        name,
-        GUID,
-        c"",
-        false,
-    )
-    .unwrap_or_else(|log| panic!("{log:?}"));
+    let f = Fmu::instantiate_model_exchange(&FUNCTIONS, GUID, name);
     assert_eq!(f.set_integer(vr::LAW, law), OK);
     assert_eq!(f.initialise(&[]), OK, "{}", f.log());
     f

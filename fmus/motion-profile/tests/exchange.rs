@@ -5,7 +5,6 @@
 //! motor_acceleration is Model Exchange's θ̇ difference over the step.
 
 use fmi2_conformance::{in_process_functions, Fmu, Functions, OK};
-use fmi2_export::fmi_sys::fmi2::fmi2Type_fmi2ModelExchange;
 use motion_profile::description::{vr, GUID};
 use motion_profile::*;
 
@@ -13,15 +12,7 @@ static FUNCTIONS: Functions = in_process_functions!();
 
 /// A Model Exchange instance with `profile`, initialised with `params` (now in event mode).
 fn me(name: &str, profile: i32, params: &[(u32, f64)]) -> Fmu {
-    let f = Fmu::try_instantiate_as(
-        &FUNCTIONS,
-        fmi2Type_fmi2ModelExchange,
-        name,
-        GUID,
-        c"",
-        false,
-    )
-    .unwrap_or_else(|log| panic!("{log:?}"));
+    let f = Fmu::instantiate_model_exchange(&FUNCTIONS, GUID, name);
     assert_eq!(f.set_integer(vr::PROFILE, profile), OK);
     assert_eq!(f.initialise(params), OK, "{}", f.log());
     f
