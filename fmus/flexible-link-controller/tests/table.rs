@@ -7,10 +7,6 @@ use flexible_link_controller::description::{vr, GUID};
 use flexible_link_controller::fmu::ControllerFmu;
 use flexible_link_controller::*;
 use fmi2_conformance::{in_process_functions, Fmu, Functions};
-use fmi2_export::fmi_sys::fmi2::*;
-
-const OK: fmi2Status = fmi2Status_fmi2OK;
-const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
 /// This FMU's exported functions, for the shared in-process master.
 static FUNCTIONS: Functions = in_process_functions!();
@@ -23,22 +19,6 @@ fn new_instance(name: &str) -> Fmu {
 #[test]
 fn the_field_table_serves_the_description() {
     fmi2_export::table_check::<ControllerFmu>().unwrap();
-}
-
-#[test]
-fn a_real_outside_its_declared_range_is_refused_when_set() {
-    let fmu = new_instance("range");
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), OK);
-        assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
-    }
-    assert_eq!(fmu.set_real(vr::SAMPLE_PERIOD, -1.0), ERROR);
-    let log = fmu.log();
-    assert!(
-        log.contains("sample_period (vr 14) = -1 is outside its declared range [0, inf]"),
-        "{log}"
-    );
-    assert_eq!(fmu.get_real(vr::SAMPLE_PERIOD), 1e-3, "unchanged");
 }
 
 #[test]

@@ -1,10 +1,10 @@
 //! The servo's field table against its description, and the checks of its parameters that the
-//! description's bounds cannot make, through the exported functions: a value outside its
-//! declared range refused at the set call; zero values and an unstable sampled design refused
-//! at fmi2ExitInitializationMode with every parameter named, the instance left in
-//! initialization mode so the values can be corrected.
+//! description's bounds cannot make, through the exported functions: zero values and an
+//! unstable sampled design refused at fmi2ExitInitializationMode with every parameter named,
+//! the instance left in initialization mode so the values can be corrected. (A value outside
+//! its declared range, refused at the set call, is the conformance suite's case for every FMU.)
 
-use fmi2_conformance::{in_process_functions, Fmu, Functions, ERROR, OK};
+use fmi2_conformance::{in_process_functions, Fmu, Functions};
 use servo_motor::description::{vr, GUID};
 use servo_motor::fmu::ServoFmu;
 use servo_motor::*;
@@ -20,22 +20,6 @@ fn new_instance(name: &str) -> Fmu {
 #[test]
 fn the_field_table_serves_the_description() {
     fmi2_export::table_check::<ServoFmu>().unwrap();
-}
-
-#[test]
-fn a_real_outside_its_declared_range_is_refused_when_set() {
-    let fmu = new_instance("range");
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), OK);
-        assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
-    }
-    assert_eq!(fmu.set_real(vr::INERTIA, -1.0), ERROR);
-    let log = fmu.log();
-    assert!(
-        log.contains("inertia (vr 6) = -1 is outside its declared range [0, inf]"),
-        "{log}"
-    );
-    assert_eq!(fmu.get_real(vr::INERTIA), 1.0605e-3, "unchanged");
 }
 
 #[test]

@@ -107,7 +107,8 @@ fn beyond(bound: f64, sign: f64) -> f64 {
 }
 
 /// Every settable Real with a declared min or max refuses a value beyond it at fmi2SetReal,
-/// naming the variable, the value and its range, and keeps its value.
+/// naming the variable with its value reference, the value and its declared range, and keeps
+/// its value.
 pub fn reals_out_of_range(s: &Subject) {
     let f = s.instantiate("realrange");
     let bounded: Vec<&Variable> = s
@@ -118,12 +119,16 @@ pub fn reals_out_of_range(s: &Subject) {
     for v in &bounded {
         let min: Option<f64> = number(v, "min", &v.min);
         let max: Option<f64> = number(v, "max", &v.max);
+        // The range as the description declares it, an open side written as ±inf.
+        let range = format!(
+            "is outside its declared range [{}, {}]",
+            min.map_or("-inf".into(), |m| m.to_string()),
+            max.map_or("inf".into(), |m| m.to_string())
+        );
         let outside = [min.map(|m| beyond(m, -1.0)), max.map(|m| beyond(m, 1.0))];
         for x in outside.into_iter().flatten() {
-            f.expect_error(
-                f.set_real(v.value_reference, x),
-                &[&v.name, &x.to_string(), "range"],
-            );
+            let named = format!("{} (vr {}) = {x}", v.name, v.value_reference);
+            f.expect_error(f.set_real(v.value_reference, x), &[&named, &range]);
         }
     }
     assert_starts_kept(s, &f, &bounded);
