@@ -104,6 +104,35 @@ impl Fmu {
         (s, x)
     }
 
+    /// fmi2GetDirectionalDerivative of `unknowns` along `seed` over `knowns` (one seed per
+    /// known): the status and J·seed.
+    ///
+    /// # Panics
+    /// If `seed` and `knowns` differ in length.
+    pub fn directional_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> (fmi2Status, Vec<f64>) {
+        assert_eq!(knowns.len(), seed.len(), "one seed per known");
+        let api = self.api;
+        let mut out = vec![f64::NAN; unknowns.len()];
+        // SAFETY: arrays of the lengths passed.
+        let s = unsafe {
+            fmi!(api.fmi2GetDirectionalDerivative)(
+                self.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        (s, out)
+    }
+
     /// The event iteration at the current time: fmi2NewDiscreteStates until no new update is
     /// needed (asserting fmi2OK); the next time event, if any.
     #[track_caller]

@@ -321,14 +321,22 @@ macro_rules! export_fmi2 {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
             c: $crate::fmi_sys::fmi2::fmi2Component,
-            _v_unknown_ref: *const $crate::fmi_sys::fmi2::fmi2ValueReference,
-            _n_unknown: usize,
-            _v_known_ref: *const $crate::fmi_sys::fmi2::fmi2ValueReference,
-            _n_known: usize,
-            _dv_known: *const $crate::fmi_sys::fmi2::fmi2Real,
-            _dv_unknown: *mut $crate::fmi_sys::fmi2::fmi2Real,
+            v_unknown_ref: *const $crate::fmi_sys::fmi2::fmi2ValueReference,
+            n_unknown: usize,
+            v_known_ref: *const $crate::fmi_sys::fmi2::fmi2ValueReference,
+            n_known: usize,
+            dv_known: *const $crate::fmi_sys::fmi2::fmi2Real,
+            dv_unknown: *mut $crate::fmi_sys::fmi2::fmi2Real,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::functions::get_directional_derivative::<$model>(c)
+            $crate::directional::get_directional_derivative::<$model>(
+                c,
+                v_unknown_ref,
+                n_unknown,
+                v_known_ref,
+                n_known,
+                dv_known,
+                dv_unknown,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2GetDirectionalDerivativeTYPE =
             Some(fmi2GetDirectionalDerivative);

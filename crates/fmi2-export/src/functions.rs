@@ -324,13 +324,6 @@ pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     })
 }
 
-/// fmi2GetDirectionalDerivative: not provided.
-pub unsafe fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(c, Function::GetDirectionalDerivative, |_| {
-        refuse("directional derivatives are not provided (providesDirectionalDerivative=false)")
-    })
-}
-
 /// fmi2GetRealOutputDerivatives: not provided.
 pub unsafe fn get_real_output_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
     guard::<M>(c, Function::GetRealOutputDerivatives, |_| {

@@ -28,10 +28,13 @@
 //!   (a state freed through any instance of the FMU; fmi2FreeInstance frees those left);
 //! - [`exchange`]: the Model Exchange functions (modes, time, continuous states, derivatives,
 //!   event indicators, discrete updates), their sizes checked against the description;
+//! - [`directional`]: fmi2GetDirectionalDerivative, the Jacobians of a Model Exchange model
+//!   that provides them ([`Model::directional_derivative`]), refused with a message otherwise;
 //! - [`logger`]: messages to the master, honouring the log categories, `%` escaped.
 
 pub mod access;
 pub mod check;
+pub mod directional;
 pub mod exchange;
 mod export;
 mod export_me;

@@ -244,6 +244,27 @@ pub trait Model: Default + 'static {
         let _ = ctx;
         Ok(false)
     }
+
+    /// fmi2GetDirectionalDerivative ([`crate::directional`]): `out = J · seed`, J the partial
+    /// derivatives of the `unknowns` (state derivatives, outputs) with respect to the
+    /// `knowns` (continuous states, inputs) at the time, states and inputs now. The glue calls
+    /// it on a Model Exchange instance in EventMode or ContinuousTimeMode only, with value
+    /// references of Real variables of the description, finite seeds (`seed.len() ==
+    /// knowns.len()`) and `out.len() == unknowns.len()`; a value reference in a role the model
+    /// has no partial for is the model's to refuse, naming it. A model that declares
+    /// `providesDirectionalDerivative="true"` in its `<ModelExchange>` overrides this; the
+    /// default refuses every call ([`crate::directional::NOT_PROVIDED`]).
+    fn directional_derivative(
+        &mut self,
+        ctx: &Context,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Outcome {
+        let _ = (ctx, unknowns, knowns, seed, out);
+        crate::outcome::refuse(crate::directional::NOT_PROVIDED)
+    }
 }
 
 /// What one discrete update (fmi2NewDiscreteStates) tells the master.

@@ -4,8 +4,8 @@
 //! indicator (x − 1/2) and a time event every `period` s, where a discrete update counts
 //! `ticks`; in Co-Simulation it steps x exactly. Covered: the mode machine, sizes, NULLs and
 //! non-finite values refused with messages, nominals, states round trips, time events (and
-//! extra events that must not tick), the indicator's sign change, and the solution itself
-//! against its closed form.
+//! extra events that must not tick), the indicator's sign change, the solution itself
+//! against its closed form, and the default refusal of directional derivatives.
 
 use fmi2_conformance::{in_process_functions, Fmu, Functions, ERROR, OK};
 use fmi2_export::fmi_sys::fmi2::*;
@@ -357,4 +357,19 @@ fn co_simulation_is_unchanged_and_refuses_model_exchange_calls() {
     cs.expect_error(cs.derivatives(1).0, &["ModelExchange function"]);
     let (st, _) = cs.new_discrete_states();
     assert_eq!(st, ERROR);
+}
+
+#[test]
+fn a_model_without_directional_derivatives_refuses_them_saying_so() {
+    let f = me("no-jacobian");
+    f.init();
+    f.event_iteration();
+    assert_eq!(f.enter_continuous_time_mode(), OK);
+    f.expect_error(
+        f.directional_derivative(&[vr::X], &[vr::U], &[1.0]).0,
+        &[
+            "fmi2GetDirectionalDerivative",
+            "does not provide directional derivatives",
+        ],
+    );
 }
