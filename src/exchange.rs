@@ -44,7 +44,7 @@ impl Plant {
     /// How many modes are states: `me_modes` in Model Exchange, the slots the mesh fills in
     /// Co-Simulation (whose locals show the first modes of all it integrates); never more
     /// than the mesh has.
-    fn active_modes(&self, ctx: &Context) -> usize {
+    pub(crate) fn active_modes(&self, ctx: &Context) -> usize {
         let Some(link) = &self.link else {
             return 0;
         };

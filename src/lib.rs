@@ -1,8 +1,8 @@
 //! FlexibleLinkPiezo: the flexible link manipulator's beam model ([`model`], the
 //! `flexible-link-model` crate) exported as an FMI 2.0 Co-Simulation and Model Exchange FMU
 //! through the project's generic glue (`fmi2-export`). The plant is the [`Plant`] model over a
-//! [field table](fields), its Model Exchange states and derivatives in [`exchange`]; it adds no
-//! physics.
+//! [field table](fields), its Model Exchange states and derivatives in [`exchange`], their
+//! exact directional derivatives in [`jacobian`]; it adds no physics.
 //!
 //! The crate root is the FMU's surface for Rust callers (the tests, the in-process master):
 //! the exported `fmi2…` functions, the value-reference constants [`vr`], the [`GUID`] and the
@@ -15,6 +15,7 @@ pub use flexible_link_model as model;
 
 pub mod exchange;
 pub mod fields;
+pub mod jacobian;
 pub mod params;
 pub mod plant;
 

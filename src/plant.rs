@@ -304,6 +304,18 @@ impl Model for Plant {
         self.exchange_derivatives(ctx, dx)
     }
 
+    /// The exact Jacobians of the Model Exchange equations ([`crate::jacobian`]).
+    fn directional_derivative(
+        &mut self,
+        ctx: &Context,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Outcome {
+        self.exchange_directional_derivative(ctx, unknowns, knowns, seed, out)
+    }
+
     /// The softening warning of Co-Simulation's steps, at an accepted integrator step; never
     /// an event.
     fn completed_integrator_step(&mut self, ctx: &Context) -> Outcome<bool> {

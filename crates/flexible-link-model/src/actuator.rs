@@ -51,6 +51,18 @@ impl PiezoPatch {
         requested.clamp(self.voltage_min, self.voltage_max)
     }
 
+    /// dm/dE at the requested voltage [N·m/V]: d1 on the driver's range [voltage_min,
+    /// voltage_max] (its ends included: there the derivative from inside the range, the side
+    /// the driver follows), 0 beyond it, and 0 for a driver whose range is one voltage.
+    pub fn moment_slope(&self, requested_voltage: f64) -> f64 {
+        let (low, high) = (self.voltage_min, self.voltage_max);
+        if low < high && (low..=high).contains(&requested_voltage) {
+            self.piezo_constant
+        } else {
+            0.0
+        }
+    }
+
     /// The moment m = d1·E_applied [N·m].
     pub fn moment(&self, requested_voltage: f64) -> f64 {
         self.piezo_constant * self.applied_voltage(requested_voltage)

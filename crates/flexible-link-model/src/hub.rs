@@ -58,6 +58,84 @@ pub fn hub_torque(
         + beam.mass_damping * dot(f, &state.q_dot)
 }
 
+/// The partial derivatives of [`hub_torque`] with respect to the Model Exchange knowns of a
+/// prescribed hub: q and q̇ of the first n modes (the others held at zero), θ̇, θ̈ and the
+/// actuator moment M (docs/MODEL.md, section Directional derivatives). θ does not enter τ.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TorqueGradient {
+    /// ∂τ/∂qⱼ = θ̈ ((M̃ + M̃ᵀ) q)ⱼ + 2θ̇ (M̃ q̇)ⱼ − (ωⱼ² − θ̇²) fⱼ − θ̇² (Gᵀf)ⱼ.
+    pub q: Vec<f64>,
+    /// ∂τ/∂q̇ⱼ = 2θ̇ (M̃ᵀq)ⱼ − (αωⱼ² + β) fⱼ + β fⱼ.
+    pub q_dot: Vec<f64>,
+    /// ∂τ/∂θ̇ = 2 qᵀM̃q̇ + 2θ̇ fᵀ(q − Gq).
+    pub motor_speed: f64,
+    /// ∂τ/∂θ̈ = J + qᵀM̃q − fᵀf.
+    pub motor_acceleration: f64,
+    /// ∂τ/∂M = fᵀb.
+    pub moment: f64,
+}
+
+/// The exact partials of [`hub_torque`] at `state` under hub acceleration
+/// `motor_acceleration`, over the first `n` modes (the state's modes past them must be zero,
+/// as Model Exchange holds them). τ is linear in M and in θ̈ but for qᵀM̃q θ̈, so M does not
+/// enter.
+///
+/// # Panics
+/// If `n` exceeds the model's mode count.
+pub fn hub_torque_gradient(
+    beam: &Beam,
+    integrator: &ModalIntegrator,
+    state: &LinkState,
+    motor_acceleration: f64,
+    n: usize,
+) -> TorqueGradient {
+    let count = integrator.mode_count();
+    assert!(n <= count, "hub_torque_gradient: {n} of {count} modes");
+    let (q, v) = (&state.q, &state.q_dot);
+    let (speed, accel) = (state.motor_speed, motor_acceleration);
+    let speed2 = speed * speed;
+    let f = integrator.modal_rotation_load();
+    let (omega2, damping) = (integrator.eigenvalues(), integrator.damping());
+    // M̃ = I − G: its products with q and q̇ on either side (G need not be taken symmetric).
+    let g = integrator.coupling();
+    let times = |x: &[f64], transpose: bool| -> Vec<f64> {
+        (0..count)
+            .map(|i| {
+                let gx: f64 = g.map_or(0.0, |g| {
+                    (0..count)
+                        .map(|j| x[j] * if transpose { g[(j, i)] } else { g[(i, j)] })
+                        .sum()
+                });
+                x[i] - gx
+            })
+            .collect()
+    };
+    let (mq, mtq, mv) = (times(q, false), times(q, true), times(v, false));
+    let gtf: Vec<f64> = (0..count)
+        .map(|j| g.map_or(0.0, |g| (0..count).map(|i| g[(i, j)] * f[i]).sum()))
+        .collect();
+    let gq: Vec<f64> = (0..count)
+        .map(|i| g.map_or(0.0, |g| (0..count).map(|j| g[(i, j)] * q[j]).sum()))
+        .collect();
+    let beta = beam.mass_damping;
+    TorqueGradient {
+        q: (0..n)
+            .map(|j| {
+                accel * (mq[j] + mtq[j]) + 2.0 * speed * mv[j]
+                    - (omega2[j] - speed2) * f[j]
+                    - speed2 * gtf[j]
+            })
+            .collect(),
+        q_dot: (0..n)
+            .map(|j| 2.0 * speed * mtq[j] + (beta - damping[j]) * f[j])
+            .collect(),
+        motor_speed: 2.0 * dot(q, &mv)
+            + 2.0 * speed * (0..count).map(|i| f[i] * (q[i] - gq[i])).sum::<f64>(),
+        motor_acceleration: beam.rigid_inertia + dot(q, &mq) - dot(f, f),
+        moment: dot(f, integrator.modal_moment_load()),
+    }
+}
+
 /// The beam's angular momentum about the motor axis, H = θ̇ (J + δᵀM̃δ) + fᵀδ̇ [kg·m²/s].
 pub fn angular_momentum(beam: &Beam, integrator: &ModalIntegrator, state: &LinkState) -> f64 {
     let (qq, _) = reduced_mass_products(integrator, state);

@@ -24,6 +24,8 @@ use super::state::LinkState;
 
 mod rates;
 
+pub use rates::ModalJacobian;
+
 /// The excitation over one interval [0, h].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Excitation {

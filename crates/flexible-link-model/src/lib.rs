@@ -26,7 +26,7 @@ pub mod state;
 pub use actuator::PiezoPatch;
 pub use assembly::Beam;
 pub use free_hub::{FreeHub, TorqueExcitation};
-pub use integrator::{Excitation, ModalIntegrator};
+pub use integrator::{Excitation, ModalIntegrator, ModalJacobian};
 pub use link::{FlexibleLink, Inputs, Outputs, SoftenedMode, StepError, SOFTENING_MARGIN};
 pub use mesh::{Mesh, Segment};
 pub use modes::Modes;

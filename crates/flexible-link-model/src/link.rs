@@ -312,6 +312,18 @@ impl FlexibleLink {
         self.patch.as_ref().map_or(0.0, |p| p.moment(voltage))
     }
 
+    /// The slope of [`FlexibleLink::actuator_moment`] at `voltage` [N·m/V]
+    /// ([`PiezoPatch::moment_slope`]; 0 without an actuator).
+    pub fn actuator_moment_slope(&self, voltage: f64) -> f64 {
+        self.patch.as_ref().map_or(0.0, |p| p.moment_slope(voltage))
+    }
+
+    /// The gauge strain and the tip deflection as rows over the modal coordinates
+    /// (ε = s·q, w = t·q): their partials with respect to q.
+    pub fn output_rows(&self) -> (&[f64], &[f64]) {
+        (self.strain_row.as_slice(), self.tip_row.as_slice())
+    }
+
     /// Outputs for the current state, with `voltage` the actuator input now applied.
     pub fn outputs(&self, voltage: f64) -> Outputs {
         Outputs {

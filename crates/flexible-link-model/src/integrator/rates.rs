@@ -8,8 +8,32 @@
 //! rotating frame's softening −θ̇²M (= −θ̇² I here), the geometric stiffening θ̇²G when it is on
 //! (G = ΦᵀK_GΦ, zero otherwise), the hub's inertial load −θ̈ Φᵀf and the actuator's moment pair
 //! M Φᵀb. The modes from n on are truncated: taken as zero, so the sums run over j < n.
+//!
+//! [`ModalIntegrator::jacobian`] gives the exact partial derivatives of these q̈ (docs/MODEL.md,
+//! section Directional derivatives): linear in q, q̇, θ̈ and M, quadratic in θ̇,
+//!
+//!   ∂q̈ᵢ/∂qⱼ = −(ωᵢ² − θ̇²) δᵢⱼ − θ̇² Gᵢⱼ,   ∂q̈ᵢ/∂q̇ⱼ = −(αωᵢ² + β) δᵢⱼ,
+//!   ∂q̈ᵢ/∂θ̇ = 2θ̇ (qᵢ − Σⱼ Gᵢⱼ qⱼ),        ∂q̈ᵢ/∂θ̈ = −fᵢ,   ∂q̈ᵢ/∂M = bᵢ.
+
+use nalgebra::DMatrix;
 
 use super::ModalIntegrator;
+
+/// The partial derivatives of the first n modes' q̈ of
+/// [`ModalIntegrator::modal_accelerations`] at one (q, θ̇): row i is mode i.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModalJacobian {
+    /// ∂q̈ᵢ/∂qⱼ (n × n): −(ωᵢ² − θ̇²) δᵢⱼ − θ̇² Gᵢⱼ [1/s²].
+    pub displacement: DMatrix<f64>,
+    /// ∂q̈ᵢ/∂q̇ᵢ = −(αωᵢ² + β), the only non-zero ∂q̈ᵢ/∂q̇ⱼ [1/s].
+    pub velocity: Vec<f64>,
+    /// ∂q̈ᵢ/∂θ̇ = 2θ̇ (qᵢ − Σⱼ Gᵢⱼ qⱼ) [1/s].
+    pub motor_speed: Vec<f64>,
+    /// ∂q̈ᵢ/∂θ̈ = −(Φᵀf)ᵢ.
+    pub motor_acceleration: Vec<f64>,
+    /// ∂q̈ᵢ/∂M = (Φᵀb)ᵢ, M the actuator moment after the driver's saturation.
+    pub moment: Vec<f64>,
+}
 
 impl ModalIntegrator {
     /// q̈ of the first `q.len()` modes (≤ [`ModalIntegrator::mode_count`]) into `q_ddot`, for
@@ -46,6 +70,40 @@ impl ModalIntegrator {
                 - speed2 * stiffening
                 - motor_acceleration * self.rotation_load[i]
                 + moment * self.moment_load[i];
+        }
+    }
+
+    /// The exact partial derivatives of [`ModalIntegrator::modal_accelerations`] of the first
+    /// `q.len()` modes at modal displacements `q` (the others zero) and hub speed θ̇. q̈ is
+    /// linear in q̇, θ̈ and M, so neither they nor the partials depend on them.
+    ///
+    /// # Panics
+    /// If `q` is longer than the model has modes.
+    pub fn jacobian(&self, q: &[f64], motor_speed: f64) -> ModalJacobian {
+        let n = q.len();
+        assert!(
+            n <= self.mode_count(),
+            "jacobian: {n} displacements for {} modes",
+            self.mode_count()
+        );
+        let speed2 = motor_speed * motor_speed;
+        let coupled = |i: usize, j: usize| self.coupling.as_ref().map_or(0.0, |g| g[(i, j)]);
+        let displacement = DMatrix::from_fn(n, n, |i, j| {
+            let diagonal = if i == j { speed2 - self.omega2[i] } else { 0.0 };
+            diagonal - speed2 * coupled(i, j)
+        });
+        let motor_speed = (0..n)
+            .map(|i| {
+                let gq: f64 = (0..n).map(|j| coupled(i, j) * q[j]).sum();
+                2.0 * motor_speed * (q[i] - gq)
+            })
+            .collect();
+        ModalJacobian {
+            displacement,
+            velocity: self.damping[..n].iter().map(|d| -d).collect(),
+            motor_speed,
+            motor_acceleration: self.rotation_load[..n].iter().map(|f| -f).collect(),
+            moment: self.moment_load[..n].to_vec(),
         }
     }
 
