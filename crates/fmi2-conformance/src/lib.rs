@@ -9,7 +9,8 @@
 //! - [`subject`]: one packed FMU loaded with the `fmi` crate's importer, and its own
 //!   `modelDescription.xml` read with `fmi2_description`;
 //! - [`cases`]: the glue-level conformance cases, each a function over a [`Subject`] (the
-//!   Model Exchange ones for every FMU that declares it);
+//!   Model Exchange ones for every FMU that declares it, and directional derivatives as each
+//!   interface element declares them);
 //! - [`probes`]: the handle probes, which a runner runs in child processes.
 //!
 //! `tests/every_fmu.rs` runs every case and probe on every FMU [`fmu_discovery::discover`]

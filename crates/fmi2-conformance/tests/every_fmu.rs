@@ -86,6 +86,7 @@ suite!(
     model_exchange_bad_sizes,
     model_exchange_null_pointers_and_non_finite_values,
     model_exchange_states,
+    directional_derivatives,
 );
 
 /// Runs handle probe `n` on every FMU, each in a child process: this test binary again, told

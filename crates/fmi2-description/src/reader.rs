@@ -71,6 +71,8 @@ pub struct ModelDescription {
     pub has_model_exchange: bool,
     /// `modelIdentifier` of the `<ModelExchange>` element, if there is one.
     pub me_model_identifier: Option<String>,
+    /// Every attribute of `<ModelExchange>` but the identifier, in document order.
+    pub me_flags: Vec<(String, String)>,
     /// `numberOfEventIndicators` of the root element, as written.
     pub number_of_event_indicators: Option<String>,
     /// The `index` of each `<ModelStructure><Derivatives><Unknown>`, as written, in document
@@ -198,6 +200,10 @@ impl ModelDescription {
                 (Some("fmiModelDescription"), "ModelExchange") => {
                     md.has_model_exchange = true;
                     md.me_model_identifier = attrs.get("modelIdentifier").cloned();
+                    md.me_flags = attrs
+                        .into_iter()
+                        .filter(|(k, _)| k != "modelIdentifier")
+                        .collect();
                 }
                 (Some("Derivatives"), "Unknown")
                     if path.len() >= 2 && path[path.len() - 2] == "ModelStructure" =>
@@ -368,7 +374,8 @@ mod tests {
             .replace(
                 "generationTool=\"hand\">",
                 "generationTool=\"hand\" numberOfEventIndicators=\"2\">\n  \
-                 <ModelExchange modelIdentifier=\"Sample\"/>",
+                 <ModelExchange modelIdentifier=\"Sample\" \
+                 providesDirectionalDerivative=\"true\"/>",
             )
             .replace(
                 "</Outputs></ModelStructure>",
@@ -378,6 +385,10 @@ mod tests {
         let md = ModelDescription::parse(&me).unwrap();
         assert!(md.has_model_exchange);
         assert_eq!(md.me_model_identifier.as_deref(), Some("Sample"));
+        assert_eq!(
+            md.me_flags,
+            vec![("providesDirectionalDerivative".into(), "true".into())]
+        );
         assert_eq!(md.number_of_event_indicators.as_deref(), Some("2"));
         assert_eq!(md.derivatives, vec!["4", "1"]);
     }

@@ -6,6 +6,7 @@
 //! [`CASES`] lists them for a runner; `tests/every_fmu.rs` runs each on every discovered FMU.
 
 pub mod access;
+pub mod directional;
 pub mod exchange;
 pub mod phase;
 pub mod state;
@@ -55,6 +56,10 @@ pub const CASES: &[Case] = &[
         exchange::model_exchange_null_pointers_and_non_finite_values,
     ),
     ("model_exchange_states", exchange::model_exchange_states),
+    (
+        "directional_derivatives",
+        directional::directional_derivatives,
+    ),
 ];
 
 /// Drives `f` from step `n0` for `count` steps of the description's step size, every Real
