@@ -308,7 +308,8 @@ pub enum Op {
     Strings(Slot, Vr),
     /// The five status queries of kind `k % 5` (4 is no kind), then fmi2CancelStep.
     StatusQueries(Slot, u8),
-    /// fmi2GetRealOutputDerivatives and fmi2GetDirectionalDerivative (not provided).
+    /// fmi2GetRealOutputDerivatives (never provided) and fmi2GetDirectionalDerivative (provided
+    /// by a Model Exchange instance whose description declares it, refused otherwise).
     Derivatives(Slot, Vr),
     /// Setup, enter and exit initialisation with defaults.
     Initialize(Slot),
