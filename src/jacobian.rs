@@ -77,13 +77,8 @@ impl<'a> Linearization<'a> {
     }
 
     /// The number of primitive knowns, 2n + 4.
-    pub fn len(&self) -> usize {
+    fn width(&self) -> usize {
         2 * self.n + 4
-    }
-
-    /// Whether there are no primitive knowns (never: θ, θ̇, θ̈ and E always are).
-    pub fn is_empty(&self) -> bool {
-        false
     }
 
     const ANGLE: usize = 0;
@@ -131,7 +126,7 @@ impl<'a> Linearization<'a> {
 
     /// The unit row of primitive known `i`.
     fn unit(&self, i: usize) -> Vec<f64> {
-        let mut row = vec![0.0; self.len()];
+        let mut row = vec![0.0; self.width()];
         row[i] = 1.0;
         row
     }
@@ -140,7 +135,7 @@ impl<'a> Linearization<'a> {
     /// `speed` over θ̇, `accel` over θ̈ and `moment` over the actuator moment M (E enters
     /// through M's slope).
     fn row(&self, q: &[f64], q_dot: &[f64], speed: f64, accel: f64, moment: f64) -> Vec<f64> {
-        let mut row = vec![0.0; self.len()];
+        let mut row = vec![0.0; self.width()];
         for k in 0..self.n {
             row[self.q(k)] = q[k];
             row[self.q_dot(k)] = q_dot[k];
@@ -206,7 +201,7 @@ impl<'a> Linearization<'a> {
                     )
                 }
                 // An inactive slot's derivatives are 0 whatever the states and inputs.
-                (Some(_), _) | (_, Some(_)) => vec![0.0; self.len()],
+                (Some(_), _) | (_, Some(_)) => vec![0.0; self.width()],
                 _ => {
                     return refuse(format!(
                         "vUnknown_ref: {} is neither a state derivative nor an output, the \
@@ -241,7 +236,7 @@ impl Plant {
             inputs.actuator_voltage,
             hub_inertia,
         );
-        let mut direction = vec![0.0; lin.len()];
+        let mut direction = vec![0.0; lin.width()];
         for (&r, &s) in knowns.iter().zip(seed) {
             if let Some(i) = lin.column(r)? {
                 direction[i] += s;
