@@ -99,17 +99,38 @@ def test_controller_model_exchange_samples_as_co_simulation_does(packed, law):
     assert np.max(np.abs(v_me - v_cs)) <= 1e-12 * peak
 
 
+def readme_model_exchange_snippet(fmu):
+    """The README's one Python snippet that runs `fmu` (a file name) in Model Exchange."""
+    readme = (REPO / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", readme, re.S)
+    [code] = [b for b in blocks if "ModelExchange" in b and f"target/fmu/{fmu}" in b]
+    return code
+
+
 def test_the_readme_model_exchange_example_runs(packed, monkeypatch, capsys):
     """The README's Model Exchange snippet, as a user copies it, prints a gap at rounding level
     (a profile whose interfaces disagreed, say by a step, would print the jump of theta'')."""
-    readme = (REPO / "README.md").read_text()
-    [code] = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "ModelExchange" in b]
+    code = readme_model_exchange_snippet("MotionProfile.fmu")
     code = code.replace("target/fmu/MotionProfile.fmu", str(packed["MotionProfile"]))
     monkeypatch.chdir(REPO)
     exec(compile(code, "README.md", "exec"), {})
     m = re.search(r"Model Exchange vs Co-Simulation: (\S+) rad/s2", capsys.readouterr().out)
     assert m
     assert float(m.group(1)) < 1e-7
+
+
+def test_the_readme_plant_model_exchange_example_runs(fmu_file, monkeypatch, capsys):
+    """The README's snippet of the plant in Model Exchange prints the strain's gap to
+    Co-Simulation on the showcase move, within the 1e-4 of the peak that ten modes keep
+    (test_model_exchange_events.py measures the same run)."""
+    code = readme_model_exchange_snippet("FlexibleLinkPiezo.fmu")
+    code = code.replace("target/fmu/FlexibleLinkPiezo.fmu", str(fmu_file))
+    monkeypatch.chdir(REPO)
+    exec(compile(code, "README.md", "exec"), {})
+    out = capsys.readouterr().out
+    m = re.search(r"plant, Model Exchange vs Co-Simulation: (\S+) of the peak strain", out)
+    assert m, out
+    assert 0 < float(m.group(1)) <= 1e-4
 
 
 def held_table(t, a):
