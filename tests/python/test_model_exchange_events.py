@@ -30,7 +30,7 @@ TOL = 1e-4  # of the peak strain
 
 
 def corner_table(move, stop):
-    """θ̈ of a piecewise-constant move as an fmpy input: two rows at each interior corner (the
+    """θ̈ of a bang-bang `move` as an fmpy input: two rows at each interior corner (the
     value before, then after), which fmpy's Model Exchange loop takes for an input event, so
     CVode stops there and restarts with the new value; fmpy's Co-Simulation loop sets the
     value after the jump for the step that starts at it."""
