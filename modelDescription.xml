@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleLinkPiezo"
-  guid="{aeb659fe-3010-a423-cc11-6c95530d2559}"
+  guid="{13705cb1-ea97-e422-ae37-e0fdbc5e5c16}"
   description="Finite-element model of a horizontal flexible link on a servo motor, with a piezoelectric actuator near the root and a strain gauge (IMECS 2014 paper, Table I). Input the motor's angular acceleration and the actuator voltage; output the gauge strain."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -257,8 +257,8 @@
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="me_modes" valueReference="210" description="Model Exchange: how many of the resting beam's lowest modes are continuous states (the modal_displacement and modal_velocity slots 1..me_modes; the others stay 0 with zero derivative). Co-Simulation integrates every mode and ignores it" causality="parameter" variability="fixed">
-      <Integer min="1" max="10" start="10"/>
+    <ScalarVariable name="me_modes" valueReference="210" description="Model Exchange: how many of the resting beam's lowest modes are continuous states (the modal_displacement and modal_velocity slots 1..me_modes; the others stay 0 with zero derivative), at most the mesh's mode count: 44, all modes, on the default Model II mesh, 12 on Model I; a count beyond the mesh's is refused at fmi2ExitInitializationMode. Co-Simulation integrates every mode and ignores it" causality="parameter" variability="fixed">
+      <Integer min="1" max="44" start="10"/>
     </ScalarVariable>
     <!-- 51 -->
     <ScalarVariable name="der(motor_speed)" valueReference="1000" description="Motor angular acceleration as the state equations see it: motor_acceleration (Model Exchange state derivative)" causality="local" variability="continuous">
@@ -305,120 +305,596 @@
       <Real/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="modal_velocity[1]" valueReference="1011" description="Rate of modal_displacement[1] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="52"/>
+    <ScalarVariable name="modal_displacement[11]" valueReference="1011" description="Modal coordinate of mode 11 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="modal_velocity[2]" valueReference="1012" description="Rate of modal_displacement[2] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="53"/>
+    <ScalarVariable name="modal_displacement[12]" valueReference="1012" description="Modal coordinate of mode 12 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="modal_velocity[3]" valueReference="1013" description="Rate of modal_displacement[3] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="54"/>
+    <ScalarVariable name="modal_displacement[13]" valueReference="1013" description="Modal coordinate of mode 13 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="modal_velocity[4]" valueReference="1014" description="Rate of modal_displacement[4] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="55"/>
+    <ScalarVariable name="modal_displacement[14]" valueReference="1014" description="Modal coordinate of mode 14 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="modal_velocity[5]" valueReference="1015" description="Rate of modal_displacement[5] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="56"/>
+    <ScalarVariable name="modal_displacement[15]" valueReference="1015" description="Modal coordinate of mode 15 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="modal_velocity[6]" valueReference="1016" description="Rate of modal_displacement[6] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="57"/>
+    <ScalarVariable name="modal_displacement[16]" valueReference="1016" description="Modal coordinate of mode 16 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="modal_velocity[7]" valueReference="1017" description="Rate of modal_displacement[7] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="58"/>
+    <ScalarVariable name="modal_displacement[17]" valueReference="1017" description="Modal coordinate of mode 17 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="modal_velocity[8]" valueReference="1018" description="Rate of modal_displacement[8] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="59"/>
+    <ScalarVariable name="modal_displacement[18]" valueReference="1018" description="Modal coordinate of mode 18 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="modal_velocity[9]" valueReference="1019" description="Rate of modal_displacement[9] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="60"/>
+    <ScalarVariable name="modal_displacement[19]" valueReference="1019" description="Modal coordinate of mode 19 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="modal_velocity[10]" valueReference="1020" description="Rate of modal_displacement[10] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="61"/>
+    <ScalarVariable name="modal_displacement[20]" valueReference="1020" description="Modal coordinate of mode 20 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="der(modal_velocity[1])" valueReference="1021" description="Modal acceleration of mode 1: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
-      <Real derivative="62"/>
+    <ScalarVariable name="modal_displacement[21]" valueReference="1021" description="Modal coordinate of mode 21 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="der(modal_velocity[2])" valueReference="1022" description="Modal acceleration of mode 2: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
-      <Real derivative="63"/>
+    <ScalarVariable name="modal_displacement[22]" valueReference="1022" description="Modal coordinate of mode 22 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="der(modal_velocity[3])" valueReference="1023" description="Modal acceleration of mode 3: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
-      <Real derivative="64"/>
+    <ScalarVariable name="modal_displacement[23]" valueReference="1023" description="Modal coordinate of mode 23 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="der(modal_velocity[4])" valueReference="1024" description="Modal acceleration of mode 4: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
-      <Real derivative="65"/>
+    <ScalarVariable name="modal_displacement[24]" valueReference="1024" description="Modal coordinate of mode 24 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="der(modal_velocity[5])" valueReference="1025" description="Modal acceleration of mode 5: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
-      <Real derivative="66"/>
+    <ScalarVariable name="modal_displacement[25]" valueReference="1025" description="Modal coordinate of mode 25 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="der(modal_velocity[6])" valueReference="1026" description="Modal acceleration of mode 6: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
-      <Real derivative="67"/>
+    <ScalarVariable name="modal_displacement[26]" valueReference="1026" description="Modal coordinate of mode 26 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="der(modal_velocity[7])" valueReference="1027" description="Modal acceleration of mode 7: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
-      <Real derivative="68"/>
+    <ScalarVariable name="modal_displacement[27]" valueReference="1027" description="Modal coordinate of mode 27 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="der(modal_velocity[8])" valueReference="1028" description="Modal acceleration of mode 8: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
-      <Real derivative="69"/>
+    <ScalarVariable name="modal_displacement[28]" valueReference="1028" description="Modal coordinate of mode 28 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="der(modal_velocity[9])" valueReference="1029" description="Modal acceleration of mode 9: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
-      <Real derivative="70"/>
+    <ScalarVariable name="modal_displacement[29]" valueReference="1029" description="Modal coordinate of mode 29 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="der(modal_velocity[10])" valueReference="1030" description="Modal acceleration of mode 10: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="modal_displacement[30]" valueReference="1030" description="Modal coordinate of mode 30 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="modal_displacement[31]" valueReference="1031" description="Modal coordinate of mode 31 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="modal_displacement[32]" valueReference="1032" description="Modal coordinate of mode 32 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="modal_displacement[33]" valueReference="1033" description="Modal coordinate of mode 33 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="modal_displacement[34]" valueReference="1034" description="Modal coordinate of mode 34 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="modal_displacement[35]" valueReference="1035" description="Modal coordinate of mode 35 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 87 -->
+    <ScalarVariable name="modal_displacement[36]" valueReference="1036" description="Modal coordinate of mode 36 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 88 -->
+    <ScalarVariable name="modal_displacement[37]" valueReference="1037" description="Modal coordinate of mode 37 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 89 -->
+    <ScalarVariable name="modal_displacement[38]" valueReference="1038" description="Modal coordinate of mode 38 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 90 -->
+    <ScalarVariable name="modal_displacement[39]" valueReference="1039" description="Modal coordinate of mode 39 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 91 -->
+    <ScalarVariable name="modal_displacement[40]" valueReference="1040" description="Modal coordinate of mode 40 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 92 -->
+    <ScalarVariable name="modal_displacement[41]" valueReference="1041" description="Modal coordinate of mode 41 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="modal_displacement[42]" valueReference="1042" description="Modal coordinate of mode 42 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="modal_displacement[43]" valueReference="1043" description="Modal coordinate of mode 43 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="modal_displacement[44]" valueReference="1044" description="Modal coordinate of mode 44 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="modal_velocity[1]" valueReference="1101" description="Rate of modal_displacement[1] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="52"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="modal_velocity[2]" valueReference="1102" description="Rate of modal_displacement[2] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="53"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="modal_velocity[3]" valueReference="1103" description="Rate of modal_displacement[3] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="54"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="modal_velocity[4]" valueReference="1104" description="Rate of modal_displacement[4] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="55"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="modal_velocity[5]" valueReference="1105" description="Rate of modal_displacement[5] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="56"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="modal_velocity[6]" valueReference="1106" description="Rate of modal_displacement[6] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="57"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="modal_velocity[7]" valueReference="1107" description="Rate of modal_displacement[7] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="58"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="modal_velocity[8]" valueReference="1108" description="Rate of modal_displacement[8] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="59"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="modal_velocity[9]" valueReference="1109" description="Rate of modal_displacement[9] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="60"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="modal_velocity[10]" valueReference="1110" description="Rate of modal_displacement[10] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="61"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="modal_velocity[11]" valueReference="1111" description="Rate of modal_displacement[11] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="62"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="modal_velocity[12]" valueReference="1112" description="Rate of modal_displacement[12] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="63"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="modal_velocity[13]" valueReference="1113" description="Rate of modal_displacement[13] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="64"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="modal_velocity[14]" valueReference="1114" description="Rate of modal_displacement[14] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="65"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="modal_velocity[15]" valueReference="1115" description="Rate of modal_displacement[15] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="66"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="modal_velocity[16]" valueReference="1116" description="Rate of modal_displacement[16] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="67"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="modal_velocity[17]" valueReference="1117" description="Rate of modal_displacement[17] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="68"/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="modal_velocity[18]" valueReference="1118" description="Rate of modal_displacement[18] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="69"/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="modal_velocity[19]" valueReference="1119" description="Rate of modal_displacement[19] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="70"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="modal_velocity[20]" valueReference="1120" description="Rate of modal_displacement[20] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="71"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="modal_velocity[21]" valueReference="1121" description="Rate of modal_displacement[21] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="72"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="modal_velocity[22]" valueReference="1122" description="Rate of modal_displacement[22] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="73"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="modal_velocity[23]" valueReference="1123" description="Rate of modal_displacement[23] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="74"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="modal_velocity[24]" valueReference="1124" description="Rate of modal_displacement[24] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="75"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="modal_velocity[25]" valueReference="1125" description="Rate of modal_displacement[25] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="76"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="modal_velocity[26]" valueReference="1126" description="Rate of modal_displacement[26] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="77"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="modal_velocity[27]" valueReference="1127" description="Rate of modal_displacement[27] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="78"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="modal_velocity[28]" valueReference="1128" description="Rate of modal_displacement[28] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="79"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="modal_velocity[29]" valueReference="1129" description="Rate of modal_displacement[29] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="80"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="modal_velocity[30]" valueReference="1130" description="Rate of modal_displacement[30] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="81"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="modal_velocity[31]" valueReference="1131" description="Rate of modal_displacement[31] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="82"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="modal_velocity[32]" valueReference="1132" description="Rate of modal_displacement[32] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="83"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="modal_velocity[33]" valueReference="1133" description="Rate of modal_displacement[33] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="84"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="modal_velocity[34]" valueReference="1134" description="Rate of modal_displacement[34] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="85"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="modal_velocity[35]" valueReference="1135" description="Rate of modal_displacement[35] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="86"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="modal_velocity[36]" valueReference="1136" description="Rate of modal_displacement[36] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="87"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="modal_velocity[37]" valueReference="1137" description="Rate of modal_displacement[37] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="88"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="modal_velocity[38]" valueReference="1138" description="Rate of modal_displacement[38] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="89"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="modal_velocity[39]" valueReference="1139" description="Rate of modal_displacement[39] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="90"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="modal_velocity[40]" valueReference="1140" description="Rate of modal_displacement[40] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="91"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="modal_velocity[41]" valueReference="1141" description="Rate of modal_displacement[41] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="92"/>
+    </ScalarVariable>
+    <!-- 137 -->
+    <ScalarVariable name="modal_velocity[42]" valueReference="1142" description="Rate of modal_displacement[42] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="93"/>
+    </ScalarVariable>
+    <!-- 138 -->
+    <ScalarVariable name="modal_velocity[43]" valueReference="1143" description="Rate of modal_displacement[43] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="94"/>
+    </ScalarVariable>
+    <!-- 139 -->
+    <ScalarVariable name="modal_velocity[44]" valueReference="1144" description="Rate of modal_displacement[44] (a Model Exchange state)" causality="local" variability="continuous">
+      <Real derivative="95"/>
+    </ScalarVariable>
+    <!-- 140 -->
+    <ScalarVariable name="der(modal_velocity[1])" valueReference="1201" description="Modal acceleration of mode 1: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="96"/>
+    </ScalarVariable>
+    <!-- 141 -->
+    <ScalarVariable name="der(modal_velocity[2])" valueReference="1202" description="Modal acceleration of mode 2: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="97"/>
+    </ScalarVariable>
+    <!-- 142 -->
+    <ScalarVariable name="der(modal_velocity[3])" valueReference="1203" description="Modal acceleration of mode 3: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="98"/>
+    </ScalarVariable>
+    <!-- 143 -->
+    <ScalarVariable name="der(modal_velocity[4])" valueReference="1204" description="Modal acceleration of mode 4: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="99"/>
+    </ScalarVariable>
+    <!-- 144 -->
+    <ScalarVariable name="der(modal_velocity[5])" valueReference="1205" description="Modal acceleration of mode 5: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="100"/>
+    </ScalarVariable>
+    <!-- 145 -->
+    <ScalarVariable name="der(modal_velocity[6])" valueReference="1206" description="Modal acceleration of mode 6: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="101"/>
+    </ScalarVariable>
+    <!-- 146 -->
+    <ScalarVariable name="der(modal_velocity[7])" valueReference="1207" description="Modal acceleration of mode 7: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="102"/>
+    </ScalarVariable>
+    <!-- 147 -->
+    <ScalarVariable name="der(modal_velocity[8])" valueReference="1208" description="Modal acceleration of mode 8: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="103"/>
+    </ScalarVariable>
+    <!-- 148 -->
+    <ScalarVariable name="der(modal_velocity[9])" valueReference="1209" description="Modal acceleration of mode 9: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="104"/>
+    </ScalarVariable>
+    <!-- 149 -->
+    <ScalarVariable name="der(modal_velocity[10])" valueReference="1210" description="Modal acceleration of mode 10: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="105"/>
+    </ScalarVariable>
+    <!-- 150 -->
+    <ScalarVariable name="der(modal_velocity[11])" valueReference="1211" description="Modal acceleration of mode 11: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="106"/>
+    </ScalarVariable>
+    <!-- 151 -->
+    <ScalarVariable name="der(modal_velocity[12])" valueReference="1212" description="Modal acceleration of mode 12: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="107"/>
+    </ScalarVariable>
+    <!-- 152 -->
+    <ScalarVariable name="der(modal_velocity[13])" valueReference="1213" description="Modal acceleration of mode 13: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="108"/>
+    </ScalarVariable>
+    <!-- 153 -->
+    <ScalarVariable name="der(modal_velocity[14])" valueReference="1214" description="Modal acceleration of mode 14: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="109"/>
+    </ScalarVariable>
+    <!-- 154 -->
+    <ScalarVariable name="der(modal_velocity[15])" valueReference="1215" description="Modal acceleration of mode 15: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="110"/>
+    </ScalarVariable>
+    <!-- 155 -->
+    <ScalarVariable name="der(modal_velocity[16])" valueReference="1216" description="Modal acceleration of mode 16: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="111"/>
+    </ScalarVariable>
+    <!-- 156 -->
+    <ScalarVariable name="der(modal_velocity[17])" valueReference="1217" description="Modal acceleration of mode 17: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="112"/>
+    </ScalarVariable>
+    <!-- 157 -->
+    <ScalarVariable name="der(modal_velocity[18])" valueReference="1218" description="Modal acceleration of mode 18: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="113"/>
+    </ScalarVariable>
+    <!-- 158 -->
+    <ScalarVariable name="der(modal_velocity[19])" valueReference="1219" description="Modal acceleration of mode 19: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="114"/>
+    </ScalarVariable>
+    <!-- 159 -->
+    <ScalarVariable name="der(modal_velocity[20])" valueReference="1220" description="Modal acceleration of mode 20: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="115"/>
+    </ScalarVariable>
+    <!-- 160 -->
+    <ScalarVariable name="der(modal_velocity[21])" valueReference="1221" description="Modal acceleration of mode 21: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="116"/>
+    </ScalarVariable>
+    <!-- 161 -->
+    <ScalarVariable name="der(modal_velocity[22])" valueReference="1222" description="Modal acceleration of mode 22: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="117"/>
+    </ScalarVariable>
+    <!-- 162 -->
+    <ScalarVariable name="der(modal_velocity[23])" valueReference="1223" description="Modal acceleration of mode 23: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="118"/>
+    </ScalarVariable>
+    <!-- 163 -->
+    <ScalarVariable name="der(modal_velocity[24])" valueReference="1224" description="Modal acceleration of mode 24: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="119"/>
+    </ScalarVariable>
+    <!-- 164 -->
+    <ScalarVariable name="der(modal_velocity[25])" valueReference="1225" description="Modal acceleration of mode 25: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="120"/>
+    </ScalarVariable>
+    <!-- 165 -->
+    <ScalarVariable name="der(modal_velocity[26])" valueReference="1226" description="Modal acceleration of mode 26: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="121"/>
+    </ScalarVariable>
+    <!-- 166 -->
+    <ScalarVariable name="der(modal_velocity[27])" valueReference="1227" description="Modal acceleration of mode 27: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="122"/>
+    </ScalarVariable>
+    <!-- 167 -->
+    <ScalarVariable name="der(modal_velocity[28])" valueReference="1228" description="Modal acceleration of mode 28: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="123"/>
+    </ScalarVariable>
+    <!-- 168 -->
+    <ScalarVariable name="der(modal_velocity[29])" valueReference="1229" description="Modal acceleration of mode 29: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="124"/>
+    </ScalarVariable>
+    <!-- 169 -->
+    <ScalarVariable name="der(modal_velocity[30])" valueReference="1230" description="Modal acceleration of mode 30: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="125"/>
+    </ScalarVariable>
+    <!-- 170 -->
+    <ScalarVariable name="der(modal_velocity[31])" valueReference="1231" description="Modal acceleration of mode 31: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="126"/>
+    </ScalarVariable>
+    <!-- 171 -->
+    <ScalarVariable name="der(modal_velocity[32])" valueReference="1232" description="Modal acceleration of mode 32: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="127"/>
+    </ScalarVariable>
+    <!-- 172 -->
+    <ScalarVariable name="der(modal_velocity[33])" valueReference="1233" description="Modal acceleration of mode 33: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="128"/>
+    </ScalarVariable>
+    <!-- 173 -->
+    <ScalarVariable name="der(modal_velocity[34])" valueReference="1234" description="Modal acceleration of mode 34: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="129"/>
+    </ScalarVariable>
+    <!-- 174 -->
+    <ScalarVariable name="der(modal_velocity[35])" valueReference="1235" description="Modal acceleration of mode 35: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="130"/>
+    </ScalarVariable>
+    <!-- 175 -->
+    <ScalarVariable name="der(modal_velocity[36])" valueReference="1236" description="Modal acceleration of mode 36: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="131"/>
+    </ScalarVariable>
+    <!-- 176 -->
+    <ScalarVariable name="der(modal_velocity[37])" valueReference="1237" description="Modal acceleration of mode 37: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="132"/>
+    </ScalarVariable>
+    <!-- 177 -->
+    <ScalarVariable name="der(modal_velocity[38])" valueReference="1238" description="Modal acceleration of mode 38: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="133"/>
+    </ScalarVariable>
+    <!-- 178 -->
+    <ScalarVariable name="der(modal_velocity[39])" valueReference="1239" description="Modal acceleration of mode 39: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="134"/>
+    </ScalarVariable>
+    <!-- 179 -->
+    <ScalarVariable name="der(modal_velocity[40])" valueReference="1240" description="Modal acceleration of mode 40: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="135"/>
+    </ScalarVariable>
+    <!-- 180 -->
+    <ScalarVariable name="der(modal_velocity[41])" valueReference="1241" description="Modal acceleration of mode 41: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="136"/>
+    </ScalarVariable>
+    <!-- 181 -->
+    <ScalarVariable name="der(modal_velocity[42])" valueReference="1242" description="Modal acceleration of mode 42: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="137"/>
+    </ScalarVariable>
+    <!-- 182 -->
+    <ScalarVariable name="der(modal_velocity[43])" valueReference="1243" description="Modal acceleration of mode 43: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="138"/>
+    </ScalarVariable>
+    <!-- 183 -->
+    <ScalarVariable name="der(modal_velocity[44])" valueReference="1244" description="Modal acceleration of mode 44: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="139"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="3" dependencies="52 53 54 55 56 57 58 59 60 61" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="4" dependencies="52 53 54 55 56 57 58 59 60 61" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="3" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="4" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="5" dependencies="5" dependenciesKind="dependent"/>
       <Unknown index="6" dependencies="6" dependenciesKind="dependent"/>
       <Unknown index="7" dependencies="2" dependenciesKind="dependent"/>
-      <Unknown index="42" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="6" dependencies="6" dependenciesKind="dependent"/>
       <Unknown index="51" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="62" dependencies="62" dependenciesKind="dependent"/>
-      <Unknown index="63" dependencies="63" dependenciesKind="dependent"/>
-      <Unknown index="64" dependencies="64" dependenciesKind="dependent"/>
-      <Unknown index="65" dependencies="65" dependenciesKind="dependent"/>
-      <Unknown index="66" dependencies="66" dependenciesKind="dependent"/>
-      <Unknown index="67" dependencies="67" dependenciesKind="dependent"/>
-      <Unknown index="68" dependencies="68" dependenciesKind="dependent"/>
-      <Unknown index="69" dependencies="69" dependenciesKind="dependent"/>
-      <Unknown index="70" dependencies="70" dependenciesKind="dependent"/>
-      <Unknown index="71" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="72" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 63" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 64" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 66" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 68" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="96" dependenciesKind="dependent"/>
+      <Unknown index="97" dependencies="97" dependenciesKind="dependent"/>
+      <Unknown index="98" dependencies="98" dependenciesKind="dependent"/>
+      <Unknown index="99" dependencies="99" dependenciesKind="dependent"/>
+      <Unknown index="100" dependencies="100" dependenciesKind="dependent"/>
+      <Unknown index="101" dependencies="101" dependenciesKind="dependent"/>
+      <Unknown index="102" dependencies="102" dependenciesKind="dependent"/>
+      <Unknown index="103" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="104" dependencies="104" dependenciesKind="dependent"/>
+      <Unknown index="105" dependencies="105" dependenciesKind="dependent"/>
+      <Unknown index="106" dependencies="106" dependenciesKind="dependent"/>
+      <Unknown index="107" dependencies="107" dependenciesKind="dependent"/>
+      <Unknown index="108" dependencies="108" dependenciesKind="dependent"/>
+      <Unknown index="109" dependencies="109" dependenciesKind="dependent"/>
+      <Unknown index="110" dependencies="110" dependenciesKind="dependent"/>
+      <Unknown index="111" dependencies="111" dependenciesKind="dependent"/>
+      <Unknown index="112" dependencies="112" dependenciesKind="dependent"/>
+      <Unknown index="113" dependencies="113" dependenciesKind="dependent"/>
+      <Unknown index="114" dependencies="114" dependenciesKind="dependent"/>
+      <Unknown index="115" dependencies="115" dependenciesKind="dependent"/>
+      <Unknown index="116" dependencies="116" dependenciesKind="dependent"/>
+      <Unknown index="117" dependencies="117" dependenciesKind="dependent"/>
+      <Unknown index="118" dependencies="118" dependenciesKind="dependent"/>
+      <Unknown index="119" dependencies="119" dependenciesKind="dependent"/>
+      <Unknown index="120" dependencies="120" dependenciesKind="dependent"/>
+      <Unknown index="121" dependencies="121" dependenciesKind="dependent"/>
+      <Unknown index="122" dependencies="122" dependenciesKind="dependent"/>
+      <Unknown index="123" dependencies="123" dependenciesKind="dependent"/>
+      <Unknown index="124" dependencies="124" dependenciesKind="dependent"/>
+      <Unknown index="125" dependencies="125" dependenciesKind="dependent"/>
+      <Unknown index="126" dependencies="126" dependenciesKind="dependent"/>
+      <Unknown index="127" dependencies="127" dependenciesKind="dependent"/>
+      <Unknown index="128" dependencies="128" dependenciesKind="dependent"/>
+      <Unknown index="129" dependencies="129" dependenciesKind="dependent"/>
+      <Unknown index="130" dependencies="130" dependenciesKind="dependent"/>
+      <Unknown index="131" dependencies="131" dependenciesKind="dependent"/>
+      <Unknown index="132" dependencies="132" dependenciesKind="dependent"/>
+      <Unknown index="133" dependencies="133" dependenciesKind="dependent"/>
+      <Unknown index="134" dependencies="134" dependenciesKind="dependent"/>
+      <Unknown index="135" dependencies="135" dependenciesKind="dependent"/>
+      <Unknown index="136" dependencies="136" dependenciesKind="dependent"/>
+      <Unknown index="137" dependencies="137" dependenciesKind="dependent"/>
+      <Unknown index="138" dependencies="138" dependenciesKind="dependent"/>
+      <Unknown index="139" dependencies="139" dependenciesKind="dependent"/>
+      <Unknown index="140" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="141" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 97" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="142" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="143" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 100" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="146" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="147" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="148" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 104" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="149" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="150" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="151" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 107" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="152" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 108" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="153" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 109" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="154" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 110" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="157" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="158" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="159" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="160" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 116" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="161" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="162" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 118" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="163" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 119" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="164" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 120" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="165" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="166" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 122" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="167" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="168" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 124" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="169" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 125" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="170" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 126" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 127" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 128" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 129" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 130" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 131" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="176" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 132" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="177" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="178" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="179" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 135" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="180" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 136" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="181" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 137" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="182" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 138" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="183" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 139" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="3" dependencies=""/>
@@ -456,16 +932,118 @@
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
       <Unknown index="71" dependencies=""/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

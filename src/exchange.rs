@@ -3,7 +3,9 @@
 //! beam's mass-normalised modes, the modal coordinates q and rates q̇ of the first `me_modes`
 //! modes, in [`MODAL_SLOTS`] fixed slots each (FMI 2.0 fixes the state count in the XML):
 //!
-//!   x = [θ, θ̇, q₁ … q₁₀, q̇₁ … q̇₁₀].
+//!   x = [θ, θ̇, q₁ … q₄₄, q̇₁ … q̇₄₄],
+//!
+//! 44 slots being every mode of the default mesh, so that `me_modes` = 44 keeps them all.
 //!
 //! The derivatives are the model's equations ([`ModalIntegrator::modal_accelerations`]): θ̈ is
 //! the input `motor_acceleration`, q̈ has the damping αK + βM, the rotating frame's −θ̇²M, the

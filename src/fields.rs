@@ -18,8 +18,8 @@ pub type PlantField = Field<PlantParameters, Inputs, PlantOutputs, Plant>;
 
 use Field::{Boolean, Calculated, Choice, Input, Integer, Output, Real};
 
-/// `entries` and the locals of Model Exchange's states: `der(motor_speed)` and the modal
-/// slots `k` (value references 1000 + k, 1010 + k, 1020 + k), one accessor of
+/// `entries` and the locals of Model Exchange's states: `der(motor_speed)` (1000) and the modal
+/// slots `k` (value references 1000 + k, 1100 + k, 1200 + k for q, q̇, q̈), one accessor of
 /// [`Plant::modal_slot`] per slot, as the table takes plain functions.
 macro_rules! with_modal_slots {
     ([$($entry:expr),* $(,)?], [$($k:literal),*]) => {
@@ -28,8 +28,8 @@ macro_rules! with_modal_slots {
             (vr::DER_MOTOR_SPEED_, Calculated(|m, ctx| m.hub_rate(ctx))),
             $(
                 (1000 + $k, Calculated(|m, ctx| m.modal_slot(ctx, Slot::Displacement, $k))),
-                (1010 + $k, Calculated(|m, ctx| m.modal_slot(ctx, Slot::Velocity, $k))),
-                (1020 + $k, Calculated(|m, ctx| m.modal_slot(ctx, Slot::Acceleration, $k))),
+                (1100 + $k, Calculated(|m, ctx| m.modal_slot(ctx, Slot::Velocity, $k))),
+                (1200 + $k, Calculated(|m, ctx| m.modal_slot(ctx, Slot::Acceleration, $k))),
             )*
         ]
     };
@@ -202,7 +202,10 @@ pub const FIELDS: &[(u32, PlantField)] = with_modal_slots!(
         ),
         (vr::ME_MODES, Integer(|p| &mut p.me_modes)),
     ],
-    [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+    [
+        1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25,
+        26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44
+    ]
 );
 
 #[cfg(test)]

@@ -19,7 +19,7 @@ pub mod params;
 pub mod plant;
 
 pub use fmi2_export::{Causality, Description, Start, Type, Variability, Variable};
-pub use params::{PlantParameters, MODAL_SLOTS};
+pub use params::{PlantParameters, DEFAULT_ME_MODES, MODAL_SLOTS};
 pub use plant::{Plant, PlantOutputs, PlantSnapshot};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));

@@ -8,10 +8,15 @@ use serde::{Deserialize, Serialize};
 use crate::model::Parameters;
 
 /// The most modes Model Exchange can make states: the description's fixed number of modal
-/// slots (`modal_displacement[1..10]`, `modal_velocity[1..10]`). Ten is the smallest count
-/// whose gauge strain is within 1e-4 of the peak of every mode's (docs/MODEL.md, Modal
-/// truncation).
-pub const MODAL_SLOTS: usize = 10;
+/// slots (`modal_displacement[1..44]`, `modal_velocity[1..44]`), every mode of the default
+/// mesh (Model II, 22 elements of two degrees of freedom), so `me_modes` = 44 is "all modes"
+/// there. A finer mesh has more modes than slots; Model I has 12.
+pub const MODAL_SLOTS: usize = 44;
+
+/// `me_modes`' default: ten is the smallest count whose gauge strain is within 1e-4 of the
+/// peak of every mode's on the hub's moves (docs/MODEL.md, Integrator), and keeps the stiff
+/// high modes out of a master's integrator.
+pub const DEFAULT_ME_MODES: i32 = 10;
 
 /// The parameters as the master sets them. They read as the model's [`Parameters`] (through
 /// `Deref`), so the field table and the model take them as they are.
@@ -21,7 +26,8 @@ pub struct PlantParameters {
     pub model: Parameters,
     /// How many of the lowest modes are Model Exchange states, 1..=[`MODAL_SLOTS`] (the glue
     /// checks the declared range; the mesh's mode count is checked at
-    /// fmi2ExitInitializationMode). Co-Simulation integrates every mode and ignores it.
+    /// fmi2ExitInitializationMode), [`DEFAULT_ME_MODES`] by default. Co-Simulation integrates
+    /// every mode and ignores it.
     pub me_modes: i32,
 }
 
@@ -29,7 +35,7 @@ impl Default for PlantParameters {
     fn default() -> Self {
         PlantParameters {
             model: Parameters::default(),
-            me_modes: MODAL_SLOTS as i32,
+            me_modes: DEFAULT_ME_MODES,
         }
     }
 }

@@ -12,8 +12,10 @@ use motion_laws::{Profile, Shape};
 
 static FUNCTIONS: Functions = in_process_functions!();
 
-/// θ, θ̇ and ten slots each of q and q̇.
-const N: usize = 22;
+/// θ, θ̇ and the slots of q and q̇.
+const N: usize = flexible_link_piezo::exchange::STATES;
+/// Where the slots of q̇ start in the state vector.
+const V: usize = 2 + MODAL_SLOTS;
 /// The communication step of the Co-Simulation run and the input's sampling [s].
 const H: f64 = 1e-3;
 
@@ -141,13 +143,61 @@ fn the_modal_forcing_is_the_saturated_moment_pair() {
         rates(&f, 0.0, &[0.0; N], 0.0)
     };
     let (d50, d100, d150, d400) = (at(50.0), at(100.0), at(150.0), at(400.0));
-    assert!(d100[12].abs() > 0.0, "the actuator loads mode 1");
-    for i in 12..N {
+    assert!(d100[V].abs() > 0.0, "the actuator loads mode 1");
+    for i in V..N {
         assert!(
             (d100[i] - 2.0 * d50[i]).abs() <= 1e-12 * d100[i].abs(),
             "state {i}"
         );
         assert_eq!(d400[i], d150[i], "state {i}: saturated at 150 V");
+    }
+}
+
+#[test]
+fn all_modes_give_every_mode_the_model_s_equations() {
+    // me_modes = 44 keeps every mode of the default mesh. With stiffening, which couples
+    // every mode to every other, q'' of the states is the physics crate's full-state modal
+    // acceleration (the one Co-Simulation's locals read), a second evaluation of the same
+    // equations: to rounding of the largest term, ω²q.
+    let f = me_with("all", MODAL_SLOTS as i32, |f| configure(f, true, 80.0));
+    let params = model::Parameters {
+        geometric_stiffening: true,
+        ..model::Parameters::default()
+    };
+    let link = model::FlexibleLink::new(&params).unwrap();
+    assert_eq!(
+        link.integrator().mode_count(),
+        MODAL_SLOTS,
+        "44 = all modes"
+    );
+    let mut x = [0.0; N];
+    x[0] = 0.2;
+    x[1] = 3.0;
+    for i in 0..MODAL_SLOTS {
+        x[2 + i] = 1e-7 / (i + 1) as f64;
+        x[V + i] = -1e-5 / (i + 1) as f64;
+    }
+    let dx = rates(&f, 0.1, &x, 7.0);
+    let state = model::LinkState {
+        motor_angle: x[0],
+        motor_speed: x[1],
+        q: x[2..V].to_vec(),
+        q_dot: x[V..].to_vec(),
+    };
+    let expected = link
+        .integrator()
+        .modal_acceleration(&state, 7.0, link.actuator_moment(80.0));
+    let omega2 = link.integrator().eigenvalues();
+    for i in 0..MODAL_SLOTS {
+        assert_eq!(dx[2 + i], x[V + i], "q' of mode {}", i + 1);
+        let scale = omega2[i] * x[2 + i].abs();
+        assert!(
+            (dx[V + i] - expected[i]).abs() <= 1e-12 * scale,
+            "mode {}: {} against {}",
+            i + 1,
+            dx[V + i],
+            expected[i]
+        );
     }
 }
 
@@ -159,25 +209,25 @@ fn slots_past_me_modes_stay_zero_with_zero_derivative() {
     x[1] = 2.0;
     for i in 0..10 {
         x[2 + i] = 1e-6 / (i + 1) as f64;
-        x[12 + i] = 1e-4 / (i + 1) as f64;
+        x[V + i] = 1e-4 / (i + 1) as f64;
     }
     let d3 = rates(&three, 0.1, &x, 5.0);
     let d10 = rates(&ten, 0.1, &x, 5.0);
     let (_, x3) = three.continuous_states(N);
     for i in 3..10 {
-        assert_eq!((x3[2 + i], x3[12 + i]), (0.0, 0.0), "slot {}", i + 1);
-        assert_eq!((d3[2 + i], d3[12 + i]), (0.0, 0.0), "slot {}", i + 1);
+        assert_eq!((x3[2 + i], x3[V + i]), (0.0, 0.0), "slot {}", i + 1);
+        assert_eq!((d3[2 + i], d3[V + i]), (0.0, 0.0), "slot {}", i + 1);
         let q = three.get_real(1001 + i as u32);
         assert_eq!(q, 0.0, "modal_displacement[{}]", i + 1);
     }
     // Without stiffening the modes are uncoupled: an active mode's rate is the same with
     // three modes kept as with ten, and so are θ̇ and θ̈.
-    for i in [0, 1, 2, 12, 13, 14] {
+    for i in [0, 1, 2, V, V + 1, V + 2] {
         assert_eq!(d3[i], d10[i], "state {i}");
     }
     assert_eq!(d3[1], 5.0);
     assert_eq!(three.get_real(vr::DER_MOTOR_SPEED_), 5.0);
-    assert_eq!(three.get_real(1021), d3[12], "der(modal_velocity[1])");
+    assert_eq!(three.get_real(1201), d3[V], "der(modal_velocity[1])");
 }
 
 #[test]
@@ -194,8 +244,28 @@ fn torque_mode_and_me_modes_out_of_range_are_refused() {
     assert_eq!(f.set_integer(vr::HUB_DRIVE, 2), OK);
     assert_eq!(f.initialise(&[]), ERROR);
     assert!(f.log().contains("hub_drive = 2"), "{}", f.log());
-    assert_eq!(f.set_integer(vr::ME_MODES, 11), ERROR, "max is 10");
+    assert_eq!(f.set_integer(vr::ME_MODES, 45), ERROR, "max is 44");
     assert_eq!(f.set_integer(vr::ME_MODES, 0), ERROR, "min is 1");
+}
+
+#[test]
+fn more_modes_than_the_mesh_has_are_refused_at_initialisation() {
+    // Model I's mesh has 12 modes: 12 is all of them, 13 is refused, naming me_modes and 13.
+    for (me_modes, status) in [(12, OK), (13, ERROR)] {
+        let f = Fmu::instantiate_model_exchange(&FUNCTIONS, GUID, "model I");
+        assert_eq!(f.set_integer(vr::MODEL, 1), OK);
+        assert_eq!(f.set_integer(vr::ME_MODES, me_modes), OK);
+        assert_eq!(f.initialise(&[]), status, "{me_modes}: {}", f.log());
+        if status == ERROR {
+            assert!(
+                f.log()
+                    .contains("fmi2ExitInitializationMode: me_modes = 13")
+                    && f.log().contains("only 12 modes"),
+                "{}",
+                f.log()
+            );
+        }
+    }
 }
 
 #[test]
@@ -218,7 +288,7 @@ fn an_fmu_state_keeps_the_continuous_states() {
     x[0] = 0.3;
     x[1] = 1.5;
     x[2] = 1e-5;
-    x[12] = -2e-4;
+    x[V] = -2e-4;
     assert_eq!(f.set_continuous_states(&x), OK);
     let s = f.get_state();
     let moved = [0.0; N];

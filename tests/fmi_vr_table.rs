@@ -31,9 +31,9 @@ fn get(f: &Fmu, ty: Type, r: u32) -> (i32, Start) {
 #[test]
 fn the_table_is_the_description() {
     // Facts of the XML as the brief states them, checked against the generated table.
-    // 49 of Co-Simulation, me_modes, and Model Exchange's 31 locals (der(motor_speed) and
-    // ten slots each of q, q' and q'').
-    assert_eq!(VARIABLES.len(), 81);
+    // 49 of Co-Simulation, me_modes, and Model Exchange's 133 locals (der(motor_speed) and
+    // 44 slots each of q, q' and q'', every mode of the default mesh).
+    assert_eq!(VARIABLES.len(), 183);
     let find = |name: &str| VARIABLES.iter().find(|v| v.name == name).unwrap();
     assert_eq!(find("strain").causality, Causality::Output);
     assert_eq!(find("motor_acceleration").causality, Causality::Input);
@@ -63,9 +63,11 @@ fn the_table_is_the_description() {
     );
     assert_eq!(find("me_modes").start, Start::Integer(10));
     assert_eq!(find("me_modes").vr, 210);
-    assert_eq!(find("modal_velocity[10]").causality, Causality::Local);
-    assert_eq!(find("der(modal_velocity[10])").vr, 1030);
-    assert_eq!(DESCRIPTION.continuous_states, 22);
+    assert_eq!(find("modal_velocity[44]").causality, Causality::Local);
+    assert_eq!(find("modal_displacement[44]").vr, 1044);
+    assert_eq!(find("modal_velocity[44]").vr, 1144);
+    assert_eq!(find("der(modal_velocity[44])").vr, 1244);
+    assert_eq!(DESCRIPTION.continuous_states, 90);
 }
 
 #[test]
