@@ -18,7 +18,8 @@ per simulated second (CVode's right-hand sides, the finite-difference Jacobians'
 the gauge strain's largest gap to Co-Simulation over its peak.
 
 A `--modes` value is set as the plant's me_modes start value, except "default", which sets
-none; any value the FMU accepts can be given.
+none, and "all", which sets the largest me_modes the description declares (every mode of the
+default mesh).
 """
 
 import argparse
@@ -49,9 +50,15 @@ def configurations(fmu, modes, stop, tolerance):
     common = dict(filename=str(fmu), stop_time=stop, output_interval=STEP,
                   input=showcase_input(stop), output=["strain"])
     cases = [("Co-Simulation, 1 ms steps", dict(common, fmi_type="CoSimulation"))]
+    me_modes = {v.name: v for v in fmpy.read_model_description(str(fmu)).modelVariables}["me_modes"]
     for mode in modes:
-        start = {} if mode == "default" else {"me_modes": int(mode) if mode.isdigit() else mode}
-        label = f"Model Exchange, CVode {tolerance:g}, me_modes = {mode}"
+        if mode == "default":
+            start, shown = {}, f"{me_modes.start} (default)"
+        elif mode == "all":
+            start, shown = {"me_modes": int(me_modes.max)}, f"{me_modes.max} (all)"
+        else:
+            start, shown = {"me_modes": int(mode)}, mode
+        label = f"Model Exchange, CVode {tolerance:g}, me_modes = {shown}"
         cases.append((label, dict(common, fmi_type="ModelExchange", solver="CVode",
                                   relative_tolerance=tolerance, record_events=False,
                                   start_values=start)))
@@ -73,7 +80,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--fmu", type=Path, default=REPO / "target" / "fmu" / "FlexibleLinkPiezo.fmu")
     parser.add_argument("--modes", nargs="+", default=["default"],
-                        help='me_modes values to run ("default": the FMU\'s own)')
+                        help='me_modes values to run ("default": the FMU\'s own; "all")')
     parser.add_argument("--stop", type=float, default=30.0, help="simulated seconds")
     parser.add_argument("--tolerance", type=float, default=1e-9, help="CVode's relative tolerance")
     parser.add_argument("--repeats", type=int, default=5, help="timed runs of each case (>= 5)")
