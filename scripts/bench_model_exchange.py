@@ -78,7 +78,8 @@ def counted(kw, function):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--fmu", type=Path, default=REPO / "target" / "fmu" / "FlexibleLinkPiezo.fmu")
+    parser.add_argument("--fmu", type=Path,
+                        default=REPO / "target" / "fmu" / "FlexibleLinkPiezo.fmu")
     parser.add_argument("--modes", nargs="+", default=["default"],
                         help='me_modes values to run ("default": the FMU\'s own; "all")')
     parser.add_argument("--stop", type=float, default=30.0, help="simulated seconds")
@@ -102,12 +103,14 @@ def main():
 
     reference, steps = counted(cases[0][1], "fmi2DoStep")
     peak = np.max(np.abs(reference["strain"]))
-    rows = [(cases[0][0], statistics.median(times[cases[0][0]]), f"{steps / args.stop:.0f}", "")]
+    rows = [(cases[0][0], statistics.median(times[cases[0][0]]), f"{steps / args.stop:.0f}",
+             "")]
     for label, kw in cases[1:]:
         result, rhs = counted(kw, "fmi2GetDerivatives")
         assert len(result) == len(reference), label
         gap = np.max(np.abs(result["strain"] - reference["strain"])) / peak
-        rows.append((label, statistics.median(times[label]), f"{rhs / args.stop:.0f}", f"{gap:.2e}"))
+        rows.append((label, statistics.median(times[label]), f"{rhs / args.stop:.0f}",
+                     f"{gap:.2e}"))
 
     print(f"{args.stop:g} s of the showcase move, outputs every {STEP * 1e3:g} ms, "
           f"median of {args.repeats} runs; 1-minute load {load_before:.1f} before, "
