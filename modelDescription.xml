@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleLinkPiezo"
-  guid="{13705cb1-ea97-e422-ae37-e0fdbc5e5c16}"
+  guid="{ebb12389-1978-17c2-5a3e-c452c08270a8}"
   description="Finite-element model of a horizontal flexible link on a servo motor, with a piezoelectric actuator near the root and a strain gauge (IMECS 2014 paper, Table I). Input the motor's angular acceleration and the actuator voltage; output the gauge strain."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -261,553 +261,556 @@
       <Integer min="1" max="44" start="10"/>
     </ScalarVariable>
     <!-- 51 -->
+    <ScalarVariable name="me_static_correction" valueReference="302" description="Model Exchange: add to strain and tip_deflection the quasi-static response of the modes past me_modes to motor_acceleration and the saturated actuator_voltage (the residual flexibility of the resting beam; the mode-acceleration method), which makes both outputs depend directly on those inputs. Co-Simulation integrates every mode and ignores it" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 52 -->
     <ScalarVariable name="der(motor_speed)" valueReference="1000" description="Motor angular acceleration as the state equations see it: motor_acceleration (Model Exchange state derivative)" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="6"/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 53 -->
     <ScalarVariable name="modal_displacement[1]" valueReference="1001" description="Modal coordinate of mode 1 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 54 -->
     <ScalarVariable name="modal_displacement[2]" valueReference="1002" description="Modal coordinate of mode 2 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 55 -->
     <ScalarVariable name="modal_displacement[3]" valueReference="1003" description="Modal coordinate of mode 3 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 56 -->
     <ScalarVariable name="modal_displacement[4]" valueReference="1004" description="Modal coordinate of mode 4 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 57 -->
     <ScalarVariable name="modal_displacement[5]" valueReference="1005" description="Modal coordinate of mode 5 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 58 -->
     <ScalarVariable name="modal_displacement[6]" valueReference="1006" description="Modal coordinate of mode 6 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 59 -->
     <ScalarVariable name="modal_displacement[7]" valueReference="1007" description="Modal coordinate of mode 7 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 60 -->
     <ScalarVariable name="modal_displacement[8]" valueReference="1008" description="Modal coordinate of mode 8 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 61 -->
     <ScalarVariable name="modal_displacement[9]" valueReference="1009" description="Modal coordinate of mode 9 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 62 -->
     <ScalarVariable name="modal_displacement[10]" valueReference="1010" description="Modal coordinate of mode 10 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 63 -->
     <ScalarVariable name="modal_displacement[11]" valueReference="1011" description="Modal coordinate of mode 11 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 64 -->
     <ScalarVariable name="modal_displacement[12]" valueReference="1012" description="Modal coordinate of mode 12 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 65 -->
     <ScalarVariable name="modal_displacement[13]" valueReference="1013" description="Modal coordinate of mode 13 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 66 -->
     <ScalarVariable name="modal_displacement[14]" valueReference="1014" description="Modal coordinate of mode 14 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 67 -->
     <ScalarVariable name="modal_displacement[15]" valueReference="1015" description="Modal coordinate of mode 15 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 68 -->
     <ScalarVariable name="modal_displacement[16]" valueReference="1016" description="Modal coordinate of mode 16 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 69 -->
     <ScalarVariable name="modal_displacement[17]" valueReference="1017" description="Modal coordinate of mode 17 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 70 -->
     <ScalarVariable name="modal_displacement[18]" valueReference="1018" description="Modal coordinate of mode 18 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 71 -->
     <ScalarVariable name="modal_displacement[19]" valueReference="1019" description="Modal coordinate of mode 19 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 72 -->
     <ScalarVariable name="modal_displacement[20]" valueReference="1020" description="Modal coordinate of mode 20 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 73 -->
     <ScalarVariable name="modal_displacement[21]" valueReference="1021" description="Modal coordinate of mode 21 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 74 -->
     <ScalarVariable name="modal_displacement[22]" valueReference="1022" description="Modal coordinate of mode 22 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 75 -->
     <ScalarVariable name="modal_displacement[23]" valueReference="1023" description="Modal coordinate of mode 23 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 76 -->
     <ScalarVariable name="modal_displacement[24]" valueReference="1024" description="Modal coordinate of mode 24 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 77 -->
     <ScalarVariable name="modal_displacement[25]" valueReference="1025" description="Modal coordinate of mode 25 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 78 -->
     <ScalarVariable name="modal_displacement[26]" valueReference="1026" description="Modal coordinate of mode 26 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 79 -->
     <ScalarVariable name="modal_displacement[27]" valueReference="1027" description="Modal coordinate of mode 27 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 80 -->
     <ScalarVariable name="modal_displacement[28]" valueReference="1028" description="Modal coordinate of mode 28 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 81 -->
     <ScalarVariable name="modal_displacement[29]" valueReference="1029" description="Modal coordinate of mode 29 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 82 -->
     <ScalarVariable name="modal_displacement[30]" valueReference="1030" description="Modal coordinate of mode 30 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 83 -->
     <ScalarVariable name="modal_displacement[31]" valueReference="1031" description="Modal coordinate of mode 31 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 84 -->
     <ScalarVariable name="modal_displacement[32]" valueReference="1032" description="Modal coordinate of mode 32 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 85 -->
     <ScalarVariable name="modal_displacement[33]" valueReference="1033" description="Modal coordinate of mode 33 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 86 -->
     <ScalarVariable name="modal_displacement[34]" valueReference="1034" description="Modal coordinate of mode 34 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 87 -->
     <ScalarVariable name="modal_displacement[35]" valueReference="1035" description="Modal coordinate of mode 35 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 88 -->
     <ScalarVariable name="modal_displacement[36]" valueReference="1036" description="Modal coordinate of mode 36 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 89 -->
     <ScalarVariable name="modal_displacement[37]" valueReference="1037" description="Modal coordinate of mode 37 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 90 -->
     <ScalarVariable name="modal_displacement[38]" valueReference="1038" description="Modal coordinate of mode 38 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 91 -->
     <ScalarVariable name="modal_displacement[39]" valueReference="1039" description="Modal coordinate of mode 39 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 92 -->
     <ScalarVariable name="modal_displacement[40]" valueReference="1040" description="Modal coordinate of mode 40 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 93 -->
     <ScalarVariable name="modal_displacement[41]" valueReference="1041" description="Modal coordinate of mode 41 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 94 -->
     <ScalarVariable name="modal_displacement[42]" valueReference="1042" description="Modal coordinate of mode 42 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 95 -->
     <ScalarVariable name="modal_displacement[43]" valueReference="1043" description="Modal coordinate of mode 43 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 96 -->
     <ScalarVariable name="modal_displacement[44]" valueReference="1044" description="Modal coordinate of mode 44 in the resting beam's mass-normalised modes (a Model Exchange state; 0 beyond me_modes in Model Exchange, and beyond the mesh's mode count)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- 96 -->
-    <ScalarVariable name="modal_velocity[1]" valueReference="1101" description="Rate of modal_displacement[1] (a Model Exchange state)" causality="local" variability="continuous">
-      <Real derivative="52"/>
-    </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="modal_velocity[2]" valueReference="1102" description="Rate of modal_displacement[2] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[1]" valueReference="1101" description="Rate of modal_displacement[1] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="53"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="modal_velocity[3]" valueReference="1103" description="Rate of modal_displacement[3] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[2]" valueReference="1102" description="Rate of modal_displacement[2] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="54"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="modal_velocity[4]" valueReference="1104" description="Rate of modal_displacement[4] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[3]" valueReference="1103" description="Rate of modal_displacement[3] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="55"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="modal_velocity[5]" valueReference="1105" description="Rate of modal_displacement[5] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[4]" valueReference="1104" description="Rate of modal_displacement[4] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="56"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="modal_velocity[6]" valueReference="1106" description="Rate of modal_displacement[6] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[5]" valueReference="1105" description="Rate of modal_displacement[5] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="57"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="modal_velocity[7]" valueReference="1107" description="Rate of modal_displacement[7] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[6]" valueReference="1106" description="Rate of modal_displacement[6] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="58"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="modal_velocity[8]" valueReference="1108" description="Rate of modal_displacement[8] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[7]" valueReference="1107" description="Rate of modal_displacement[7] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="59"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="modal_velocity[9]" valueReference="1109" description="Rate of modal_displacement[9] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[8]" valueReference="1108" description="Rate of modal_displacement[8] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="60"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="modal_velocity[10]" valueReference="1110" description="Rate of modal_displacement[10] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[9]" valueReference="1109" description="Rate of modal_displacement[9] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="61"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="modal_velocity[11]" valueReference="1111" description="Rate of modal_displacement[11] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[10]" valueReference="1110" description="Rate of modal_displacement[10] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="62"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="modal_velocity[12]" valueReference="1112" description="Rate of modal_displacement[12] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[11]" valueReference="1111" description="Rate of modal_displacement[11] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="63"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="modal_velocity[13]" valueReference="1113" description="Rate of modal_displacement[13] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[12]" valueReference="1112" description="Rate of modal_displacement[12] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="64"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="modal_velocity[14]" valueReference="1114" description="Rate of modal_displacement[14] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[13]" valueReference="1113" description="Rate of modal_displacement[13] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="65"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="modal_velocity[15]" valueReference="1115" description="Rate of modal_displacement[15] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[14]" valueReference="1114" description="Rate of modal_displacement[14] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="66"/>
     </ScalarVariable>
     <!-- 111 -->
-    <ScalarVariable name="modal_velocity[16]" valueReference="1116" description="Rate of modal_displacement[16] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[15]" valueReference="1115" description="Rate of modal_displacement[15] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="67"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="modal_velocity[17]" valueReference="1117" description="Rate of modal_displacement[17] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[16]" valueReference="1116" description="Rate of modal_displacement[16] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="68"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="modal_velocity[18]" valueReference="1118" description="Rate of modal_displacement[18] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[17]" valueReference="1117" description="Rate of modal_displacement[17] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="69"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="modal_velocity[19]" valueReference="1119" description="Rate of modal_displacement[19] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[18]" valueReference="1118" description="Rate of modal_displacement[18] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="70"/>
     </ScalarVariable>
     <!-- 115 -->
-    <ScalarVariable name="modal_velocity[20]" valueReference="1120" description="Rate of modal_displacement[20] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[19]" valueReference="1119" description="Rate of modal_displacement[19] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="71"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="modal_velocity[21]" valueReference="1121" description="Rate of modal_displacement[21] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[20]" valueReference="1120" description="Rate of modal_displacement[20] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="72"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="modal_velocity[22]" valueReference="1122" description="Rate of modal_displacement[22] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[21]" valueReference="1121" description="Rate of modal_displacement[21] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="73"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="modal_velocity[23]" valueReference="1123" description="Rate of modal_displacement[23] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[22]" valueReference="1122" description="Rate of modal_displacement[22] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="74"/>
     </ScalarVariable>
     <!-- 119 -->
-    <ScalarVariable name="modal_velocity[24]" valueReference="1124" description="Rate of modal_displacement[24] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[23]" valueReference="1123" description="Rate of modal_displacement[23] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="75"/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="modal_velocity[25]" valueReference="1125" description="Rate of modal_displacement[25] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[24]" valueReference="1124" description="Rate of modal_displacement[24] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="76"/>
     </ScalarVariable>
     <!-- 121 -->
-    <ScalarVariable name="modal_velocity[26]" valueReference="1126" description="Rate of modal_displacement[26] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[25]" valueReference="1125" description="Rate of modal_displacement[25] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="77"/>
     </ScalarVariable>
     <!-- 122 -->
-    <ScalarVariable name="modal_velocity[27]" valueReference="1127" description="Rate of modal_displacement[27] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[26]" valueReference="1126" description="Rate of modal_displacement[26] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="78"/>
     </ScalarVariable>
     <!-- 123 -->
-    <ScalarVariable name="modal_velocity[28]" valueReference="1128" description="Rate of modal_displacement[28] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[27]" valueReference="1127" description="Rate of modal_displacement[27] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="79"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="modal_velocity[29]" valueReference="1129" description="Rate of modal_displacement[29] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[28]" valueReference="1128" description="Rate of modal_displacement[28] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="80"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="modal_velocity[30]" valueReference="1130" description="Rate of modal_displacement[30] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[29]" valueReference="1129" description="Rate of modal_displacement[29] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="81"/>
     </ScalarVariable>
     <!-- 126 -->
-    <ScalarVariable name="modal_velocity[31]" valueReference="1131" description="Rate of modal_displacement[31] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[30]" valueReference="1130" description="Rate of modal_displacement[30] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="82"/>
     </ScalarVariable>
     <!-- 127 -->
-    <ScalarVariable name="modal_velocity[32]" valueReference="1132" description="Rate of modal_displacement[32] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[31]" valueReference="1131" description="Rate of modal_displacement[31] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="83"/>
     </ScalarVariable>
     <!-- 128 -->
-    <ScalarVariable name="modal_velocity[33]" valueReference="1133" description="Rate of modal_displacement[33] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[32]" valueReference="1132" description="Rate of modal_displacement[32] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="84"/>
     </ScalarVariable>
     <!-- 129 -->
-    <ScalarVariable name="modal_velocity[34]" valueReference="1134" description="Rate of modal_displacement[34] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[33]" valueReference="1133" description="Rate of modal_displacement[33] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="85"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="modal_velocity[35]" valueReference="1135" description="Rate of modal_displacement[35] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[34]" valueReference="1134" description="Rate of modal_displacement[34] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="86"/>
     </ScalarVariable>
     <!-- 131 -->
-    <ScalarVariable name="modal_velocity[36]" valueReference="1136" description="Rate of modal_displacement[36] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[35]" valueReference="1135" description="Rate of modal_displacement[35] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="87"/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="modal_velocity[37]" valueReference="1137" description="Rate of modal_displacement[37] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[36]" valueReference="1136" description="Rate of modal_displacement[36] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="88"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="modal_velocity[38]" valueReference="1138" description="Rate of modal_displacement[38] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[37]" valueReference="1137" description="Rate of modal_displacement[37] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="89"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="modal_velocity[39]" valueReference="1139" description="Rate of modal_displacement[39] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[38]" valueReference="1138" description="Rate of modal_displacement[38] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="90"/>
     </ScalarVariable>
     <!-- 135 -->
-    <ScalarVariable name="modal_velocity[40]" valueReference="1140" description="Rate of modal_displacement[40] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[39]" valueReference="1139" description="Rate of modal_displacement[39] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="91"/>
     </ScalarVariable>
     <!-- 136 -->
-    <ScalarVariable name="modal_velocity[41]" valueReference="1141" description="Rate of modal_displacement[41] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[40]" valueReference="1140" description="Rate of modal_displacement[40] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="92"/>
     </ScalarVariable>
     <!-- 137 -->
-    <ScalarVariable name="modal_velocity[42]" valueReference="1142" description="Rate of modal_displacement[42] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[41]" valueReference="1141" description="Rate of modal_displacement[41] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="93"/>
     </ScalarVariable>
     <!-- 138 -->
-    <ScalarVariable name="modal_velocity[43]" valueReference="1143" description="Rate of modal_displacement[43] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[42]" valueReference="1142" description="Rate of modal_displacement[42] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="94"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="modal_velocity[44]" valueReference="1144" description="Rate of modal_displacement[44] (a Model Exchange state)" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[43]" valueReference="1143" description="Rate of modal_displacement[43] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="95"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="der(modal_velocity[1])" valueReference="1201" description="Modal acceleration of mode 1: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="modal_velocity[44]" valueReference="1144" description="Rate of modal_displacement[44] (a Model Exchange state)" causality="local" variability="continuous">
       <Real derivative="96"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="der(modal_velocity[2])" valueReference="1202" description="Modal acceleration of mode 2: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[1])" valueReference="1201" description="Modal acceleration of mode 1: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="97"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="der(modal_velocity[3])" valueReference="1203" description="Modal acceleration of mode 3: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[2])" valueReference="1202" description="Modal acceleration of mode 2: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="98"/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="der(modal_velocity[4])" valueReference="1204" description="Modal acceleration of mode 4: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[3])" valueReference="1203" description="Modal acceleration of mode 3: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="99"/>
     </ScalarVariable>
     <!-- 144 -->
-    <ScalarVariable name="der(modal_velocity[5])" valueReference="1205" description="Modal acceleration of mode 5: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[4])" valueReference="1204" description="Modal acceleration of mode 4: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="100"/>
     </ScalarVariable>
     <!-- 145 -->
-    <ScalarVariable name="der(modal_velocity[6])" valueReference="1206" description="Modal acceleration of mode 6: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[5])" valueReference="1205" description="Modal acceleration of mode 5: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="101"/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="der(modal_velocity[7])" valueReference="1207" description="Modal acceleration of mode 7: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[6])" valueReference="1206" description="Modal acceleration of mode 6: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="102"/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="der(modal_velocity[8])" valueReference="1208" description="Modal acceleration of mode 8: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[7])" valueReference="1207" description="Modal acceleration of mode 7: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="103"/>
     </ScalarVariable>
     <!-- 148 -->
-    <ScalarVariable name="der(modal_velocity[9])" valueReference="1209" description="Modal acceleration of mode 9: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[8])" valueReference="1208" description="Modal acceleration of mode 8: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="104"/>
     </ScalarVariable>
     <!-- 149 -->
-    <ScalarVariable name="der(modal_velocity[10])" valueReference="1210" description="Modal acceleration of mode 10: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[9])" valueReference="1209" description="Modal acceleration of mode 9: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="105"/>
     </ScalarVariable>
     <!-- 150 -->
-    <ScalarVariable name="der(modal_velocity[11])" valueReference="1211" description="Modal acceleration of mode 11: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[10])" valueReference="1210" description="Modal acceleration of mode 10: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="106"/>
     </ScalarVariable>
     <!-- 151 -->
-    <ScalarVariable name="der(modal_velocity[12])" valueReference="1212" description="Modal acceleration of mode 12: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[11])" valueReference="1211" description="Modal acceleration of mode 11: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="107"/>
     </ScalarVariable>
     <!-- 152 -->
-    <ScalarVariable name="der(modal_velocity[13])" valueReference="1213" description="Modal acceleration of mode 13: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[12])" valueReference="1212" description="Modal acceleration of mode 12: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="108"/>
     </ScalarVariable>
     <!-- 153 -->
-    <ScalarVariable name="der(modal_velocity[14])" valueReference="1214" description="Modal acceleration of mode 14: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[13])" valueReference="1213" description="Modal acceleration of mode 13: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="109"/>
     </ScalarVariable>
     <!-- 154 -->
-    <ScalarVariable name="der(modal_velocity[15])" valueReference="1215" description="Modal acceleration of mode 15: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[14])" valueReference="1214" description="Modal acceleration of mode 14: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="110"/>
     </ScalarVariable>
     <!-- 155 -->
-    <ScalarVariable name="der(modal_velocity[16])" valueReference="1216" description="Modal acceleration of mode 16: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[15])" valueReference="1215" description="Modal acceleration of mode 15: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="111"/>
     </ScalarVariable>
     <!-- 156 -->
-    <ScalarVariable name="der(modal_velocity[17])" valueReference="1217" description="Modal acceleration of mode 17: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[16])" valueReference="1216" description="Modal acceleration of mode 16: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="112"/>
     </ScalarVariable>
     <!-- 157 -->
-    <ScalarVariable name="der(modal_velocity[18])" valueReference="1218" description="Modal acceleration of mode 18: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[17])" valueReference="1217" description="Modal acceleration of mode 17: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="113"/>
     </ScalarVariable>
     <!-- 158 -->
-    <ScalarVariable name="der(modal_velocity[19])" valueReference="1219" description="Modal acceleration of mode 19: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[18])" valueReference="1218" description="Modal acceleration of mode 18: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="114"/>
     </ScalarVariable>
     <!-- 159 -->
-    <ScalarVariable name="der(modal_velocity[20])" valueReference="1220" description="Modal acceleration of mode 20: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[19])" valueReference="1219" description="Modal acceleration of mode 19: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="115"/>
     </ScalarVariable>
     <!-- 160 -->
-    <ScalarVariable name="der(modal_velocity[21])" valueReference="1221" description="Modal acceleration of mode 21: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[20])" valueReference="1220" description="Modal acceleration of mode 20: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="116"/>
     </ScalarVariable>
     <!-- 161 -->
-    <ScalarVariable name="der(modal_velocity[22])" valueReference="1222" description="Modal acceleration of mode 22: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[21])" valueReference="1221" description="Modal acceleration of mode 21: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="117"/>
     </ScalarVariable>
     <!-- 162 -->
-    <ScalarVariable name="der(modal_velocity[23])" valueReference="1223" description="Modal acceleration of mode 23: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[22])" valueReference="1222" description="Modal acceleration of mode 22: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="118"/>
     </ScalarVariable>
     <!-- 163 -->
-    <ScalarVariable name="der(modal_velocity[24])" valueReference="1224" description="Modal acceleration of mode 24: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[23])" valueReference="1223" description="Modal acceleration of mode 23: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="119"/>
     </ScalarVariable>
     <!-- 164 -->
-    <ScalarVariable name="der(modal_velocity[25])" valueReference="1225" description="Modal acceleration of mode 25: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[24])" valueReference="1224" description="Modal acceleration of mode 24: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="120"/>
     </ScalarVariable>
     <!-- 165 -->
-    <ScalarVariable name="der(modal_velocity[26])" valueReference="1226" description="Modal acceleration of mode 26: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[25])" valueReference="1225" description="Modal acceleration of mode 25: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="121"/>
     </ScalarVariable>
     <!-- 166 -->
-    <ScalarVariable name="der(modal_velocity[27])" valueReference="1227" description="Modal acceleration of mode 27: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[26])" valueReference="1226" description="Modal acceleration of mode 26: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="122"/>
     </ScalarVariable>
     <!-- 167 -->
-    <ScalarVariable name="der(modal_velocity[28])" valueReference="1228" description="Modal acceleration of mode 28: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[27])" valueReference="1227" description="Modal acceleration of mode 27: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="123"/>
     </ScalarVariable>
     <!-- 168 -->
-    <ScalarVariable name="der(modal_velocity[29])" valueReference="1229" description="Modal acceleration of mode 29: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[28])" valueReference="1228" description="Modal acceleration of mode 28: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="124"/>
     </ScalarVariable>
     <!-- 169 -->
-    <ScalarVariable name="der(modal_velocity[30])" valueReference="1230" description="Modal acceleration of mode 30: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[29])" valueReference="1229" description="Modal acceleration of mode 29: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="125"/>
     </ScalarVariable>
     <!-- 170 -->
-    <ScalarVariable name="der(modal_velocity[31])" valueReference="1231" description="Modal acceleration of mode 31: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[30])" valueReference="1230" description="Modal acceleration of mode 30: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="126"/>
     </ScalarVariable>
     <!-- 171 -->
-    <ScalarVariable name="der(modal_velocity[32])" valueReference="1232" description="Modal acceleration of mode 32: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[31])" valueReference="1231" description="Modal acceleration of mode 31: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="127"/>
     </ScalarVariable>
     <!-- 172 -->
-    <ScalarVariable name="der(modal_velocity[33])" valueReference="1233" description="Modal acceleration of mode 33: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[32])" valueReference="1232" description="Modal acceleration of mode 32: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="128"/>
     </ScalarVariable>
     <!-- 173 -->
-    <ScalarVariable name="der(modal_velocity[34])" valueReference="1234" description="Modal acceleration of mode 34: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[33])" valueReference="1233" description="Modal acceleration of mode 33: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="129"/>
     </ScalarVariable>
     <!-- 174 -->
-    <ScalarVariable name="der(modal_velocity[35])" valueReference="1235" description="Modal acceleration of mode 35: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[34])" valueReference="1234" description="Modal acceleration of mode 34: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="130"/>
     </ScalarVariable>
     <!-- 175 -->
-    <ScalarVariable name="der(modal_velocity[36])" valueReference="1236" description="Modal acceleration of mode 36: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[35])" valueReference="1235" description="Modal acceleration of mode 35: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="131"/>
     </ScalarVariable>
     <!-- 176 -->
-    <ScalarVariable name="der(modal_velocity[37])" valueReference="1237" description="Modal acceleration of mode 37: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[36])" valueReference="1236" description="Modal acceleration of mode 36: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="132"/>
     </ScalarVariable>
     <!-- 177 -->
-    <ScalarVariable name="der(modal_velocity[38])" valueReference="1238" description="Modal acceleration of mode 38: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[37])" valueReference="1237" description="Modal acceleration of mode 37: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="133"/>
     </ScalarVariable>
     <!-- 178 -->
-    <ScalarVariable name="der(modal_velocity[39])" valueReference="1239" description="Modal acceleration of mode 39: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[38])" valueReference="1238" description="Modal acceleration of mode 38: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="134"/>
     </ScalarVariable>
     <!-- 179 -->
-    <ScalarVariable name="der(modal_velocity[40])" valueReference="1240" description="Modal acceleration of mode 40: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[39])" valueReference="1239" description="Modal acceleration of mode 39: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="135"/>
     </ScalarVariable>
     <!-- 180 -->
-    <ScalarVariable name="der(modal_velocity[41])" valueReference="1241" description="Modal acceleration of mode 41: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[40])" valueReference="1240" description="Modal acceleration of mode 40: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="136"/>
     </ScalarVariable>
     <!-- 181 -->
-    <ScalarVariable name="der(modal_velocity[42])" valueReference="1242" description="Modal acceleration of mode 42: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[41])" valueReference="1241" description="Modal acceleration of mode 41: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="137"/>
     </ScalarVariable>
     <!-- 182 -->
-    <ScalarVariable name="der(modal_velocity[43])" valueReference="1243" description="Modal acceleration of mode 43: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[42])" valueReference="1242" description="Modal acceleration of mode 42: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="138"/>
     </ScalarVariable>
     <!-- 183 -->
-    <ScalarVariable name="der(modal_velocity[44])" valueReference="1244" description="Modal acceleration of mode 44: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal_velocity[43])" valueReference="1243" description="Modal acceleration of mode 43: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
       <Real derivative="139"/>
+    </ScalarVariable>
+    <!-- 184 -->
+    <ScalarVariable name="der(modal_velocity[44])" valueReference="1244" description="Modal acceleration of mode 44: the modal equations' right-hand side at the current states and inputs" causality="local" variability="continuous">
+      <Real derivative="140"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="3" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="4" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="3" dependencies="1 2 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="4" dependencies="1 2 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="5" dependencies="5" dependenciesKind="dependent"/>
       <Unknown index="6" dependencies="6" dependenciesKind="dependent"/>
       <Unknown index="7" dependencies="2" dependenciesKind="dependent"/>
-      <Unknown index="42" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="1 2 6 46 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="1 2 6 46 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 6 46 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 6 46 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="6" dependencies="6" dependenciesKind="dependent"/>
-      <Unknown index="51" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="96" dependencies="96" dependenciesKind="dependent"/>
+      <Unknown index="52" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="97" dependencies="97" dependenciesKind="dependent"/>
       <Unknown index="98" dependencies="98" dependenciesKind="dependent"/>
       <Unknown index="99" dependencies="99" dependenciesKind="dependent"/>
@@ -851,54 +854,55 @@
       <Unknown index="137" dependencies="137" dependenciesKind="dependent"/>
       <Unknown index="138" dependencies="138" dependenciesKind="dependent"/>
       <Unknown index="139" dependencies="139" dependenciesKind="dependent"/>
-      <Unknown index="140" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="141" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 97" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="142" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="143" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="144" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 100" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="145" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="146" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="147" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="148" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 104" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="149" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="150" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="151" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 107" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="152" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 108" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="153" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 109" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="154" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 110" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="155" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="156" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="157" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="158" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="159" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="160" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 116" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="161" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="162" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 118" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="163" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 119" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="164" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 120" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="165" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="166" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 122" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="167" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="168" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 124" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="169" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 125" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="170" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 126" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="171" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 127" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="172" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 128" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="173" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 129" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="174" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 130" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="175" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 131" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="176" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 132" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="177" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="178" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="179" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 135" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="180" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 136" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="181" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 137" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="182" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 138" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="183" dependencies="1 2 6 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 139" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="140" dependencies="140" dependenciesKind="dependent"/>
+      <Unknown index="141" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="142" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="143" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 100" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="146" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="147" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="148" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 104" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="149" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="150" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="151" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 107" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="152" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 108" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="153" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 109" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="154" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 110" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 111" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 112" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="157" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="158" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="159" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 115" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="160" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 116" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="161" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 117" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="162" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 118" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="163" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 119" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="164" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 120" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="165" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="166" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 122" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="167" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 123" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="168" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 124" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="169" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 125" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="170" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 126" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 127" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 128" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 129" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 130" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 131" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="176" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 132" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="177" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 133" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="178" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 134" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="179" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 135" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="180" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 136" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="181" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 137" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="182" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 138" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="183" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 139" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="184" dependencies="1 2 6 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 140" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="3" dependencies=""/>
-      <Unknown index="4" dependencies=""/>
+      <Unknown index="3" dependencies="1 2 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 33 36 37 38 39 40 41 50 51"/>
+      <Unknown index="4" dependencies="1 2 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 36 38 39 41 50 51"/>
       <Unknown index="5" dependencies="34"/>
       <Unknown index="6" dependencies="35"/>
       <Unknown index="7" dependencies="2 13 36 38 39"/>
@@ -911,8 +915,7 @@
       <Unknown index="43" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 35 36 38 39 44 46 48 49"/>
       <Unknown index="45" dependencies="13 16 18 20 21 23 25 26 28 30"/>
       <Unknown index="47" dependencies="1 2 13 14 16 18 20 21 23 25 26 28 30 35 36 38 39 44 46 48 49"/>
-      <Unknown index="51" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="52" dependencies=""/>
+      <Unknown index="52" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
@@ -1000,7 +1003,7 @@
       <Unknown index="137" dependencies=""/>
       <Unknown index="138" dependencies=""/>
       <Unknown index="139" dependencies=""/>
-      <Unknown index="140"/>
+      <Unknown index="140" dependencies=""/>
       <Unknown index="141"/>
       <Unknown index="142"/>
       <Unknown index="143"/>
@@ -1044,6 +1047,7 @@
       <Unknown index="181"/>
       <Unknown index="182"/>
       <Unknown index="183"/>
+      <Unknown index="184"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -12,7 +12,10 @@
 //! stiffening when chosen, the hub's inertial load and the actuator's moment pair for the
 //! saturated voltage; the modes from `me_modes` on are truncated. Slots past `me_modes` are
 //! inactive: they read 0, what the master sets in them is ignored, their derivatives are 0.
-//! The outputs are the model's, read from the states the master last set.
+//! The outputs are the model's, read from the states the master last set; with
+//! `me_static_correction` strain and tip deflection add the truncated modes' quasi-static
+//! response to θ̈ and the saturated voltage ([`StaticCorrection`]), which Co-Simulation, whose
+//! modes are all states, ignores.
 //!
 //! Co-Simulation's divergence check (a tip deflection beyond the link's length) is an error
 //! here: fmi2SetContinuousStates fails with the same message as fmi2DoStep would. The
@@ -24,7 +27,7 @@
 use fmi2_export::{refuse, Context, Failure, Interface, Outcome};
 
 use crate::model::link::StateMismatch;
-use crate::model::{HubDrive, LinkState};
+use crate::model::{HubDrive, LinkState, StaticCorrection};
 use crate::params::MODAL_SLOTS;
 use crate::plant::Plant;
 
@@ -79,7 +82,32 @@ impl Plant {
                  {model:?}, mesh_refinement = {refinement}) has only {count} modes"
             ));
         }
-        Ok(())
+        self.static_correction(ctx).map(|_| ())
+    }
+
+    /// Model Exchange's static correction when `me_static_correction` is on (None otherwise,
+    /// and always in Co-Simulation, which integrates every mode), computed once per model and
+    /// parameters; refused, naming the parameter, if a gain overflows.
+    pub(crate) fn static_correction(
+        &mut self,
+        ctx: &Context,
+    ) -> Outcome<Option<&StaticCorrection>> {
+        if ctx.interface() != Interface::ModelExchange || !self.params.me_static_correction {
+            return Ok(None);
+        }
+        if self.correction.is_none() {
+            let n = self.active_modes(ctx);
+            let link = self.link(ctx)?;
+            let correction = StaticCorrection::new(link, n).ok_or_else(|| {
+                Failure::Refused(
+                    "me_static_correction = true: the truncated modes' static gains overflow \
+                     for these parameters; set me_static_correction = false"
+                        .into(),
+                )
+            })?;
+            self.correction = Some(correction);
+        }
+        Ok(self.correction.as_ref())
     }
 
     /// fmi2GetContinuousStates.

@@ -201,6 +201,10 @@ pub const FIELDS: &[(u32, PlantField)] = with_modal_slots!(
             Boolean(|p| &mut p.actuator_stiffness),
         ),
         (vr::ME_MODES, Integer(|p| &mut p.me_modes)),
+        (
+            vr::ME_STATIC_CORRECTION,
+            Boolean(|p| &mut p.me_static_correction),
+        ),
     ],
     [
         1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25,

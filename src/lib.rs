@@ -27,7 +27,7 @@ include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 /// The first bytes of the plant's serialized FMU states.
 pub const STATE_MAGIC: [u8; 8] = *b"FLPZSTAT";
 /// Bump when [`PlantSnapshot`] changes: older bytes are then refused rather than misread.
-pub const STATE_FORMAT_VERSION: u32 = 4;
+pub const STATE_FORMAT_VERSION: u32 = 5;
 
 /// The plant's FMU states as bytes (the format of `fmi2SerializeFMUstate`).
 pub mod state {

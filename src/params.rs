@@ -1,5 +1,6 @@
-//! The plant's parameters: the model's [`Parameters`] and `me_modes`, the one parameter that
-//! is the FMU's rather than the model's (how many modes Model Exchange makes states).
+//! The plant's parameters: the model's [`Parameters`] and the two that are the FMU's rather
+//! than the model's, `me_modes` (how many modes Model Exchange makes states) and
+//! `me_static_correction` (whether its outputs add the other modes' quasi-static response).
 
 use std::ops::{Deref, DerefMut};
 
@@ -29,6 +30,10 @@ pub struct PlantParameters {
     /// fmi2ExitInitializationMode), [`DEFAULT_ME_MODES`] by default. Co-Simulation integrates
     /// every mode and ignores it.
     pub me_modes: i32,
+    /// Whether Model Exchange adds to strain and tip deflection the quasi-static response of
+    /// the modes past `me_modes` ([`StaticCorrection`](crate::model::StaticCorrection)).
+    /// Co-Simulation integrates every mode and ignores it.
+    pub me_static_correction: bool,
 }
 
 impl Default for PlantParameters {
@@ -36,6 +41,7 @@ impl Default for PlantParameters {
         PlantParameters {
             model: Parameters::default(),
             me_modes: DEFAULT_ME_MODES,
+            me_static_correction: false,
         }
     }
 }

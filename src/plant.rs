@@ -9,7 +9,9 @@ use fmi2_export::{
 use serde::{Deserialize, Serialize};
 
 use crate::fields::FIELDS;
-use crate::model::{FlexibleLink, Inputs, LinkState, Outputs, StepError, SOFTENING_MARGIN};
+use crate::model::{
+    FlexibleLink, Inputs, LinkState, Outputs, StaticCorrection, StepError, SOFTENING_MARGIN,
+};
 pub use crate::params::PlantParameters;
 
 /// The plant FMU's model.
@@ -23,6 +25,8 @@ pub struct Plant {
     pub(crate) link: Option<FlexibleLink>,
     /// natural_frequency[1..5], computed once per built model (they need an eigen-analysis).
     frequencies: Option<Vec<f64>>,
+    /// Model Exchange's static correction, computed once per built model and parameters.
+    pub(crate) correction: Option<StaticCorrection>,
     /// Whether this run has logged that the hub speed came near a mode's divergence: the
     /// warning is given once (fmi2Reset clears it; a restored FMU state does not repeat it).
     softening_warned: bool,
@@ -66,6 +70,7 @@ impl Plant {
             );
             self.link = Some(link);
             self.frequencies = None;
+            self.correction = None;
         }
         Ok(self.link.as_mut().expect("just built"))
     }
@@ -136,6 +141,7 @@ impl Plant {
             }
         }
         self.params = params;
+        self.correction = None;
         ctx.log(Category::Events, "parameters changed");
         Ok(())
     }
@@ -161,16 +167,23 @@ impl Model for Plant {
 
     /// The outputs of the model for the current parameters, built now if need be.
     /// The torques use the inputs as they are now: the values last set, or after a step its
-    /// inputs extrapolated to its end.
+    /// inputs extrapolated to its end. In Model Exchange with `me_static_correction`, strain
+    /// and tip deflection add the truncated modes' quasi-static response to those inputs.
     fn outputs(&mut self, ctx: &Context) -> Outcome<PlantOutputs> {
         let inputs = self.inputs;
         let link = self.link(ctx)?;
-        Ok(PlantOutputs {
+        let mut outputs = PlantOutputs {
             link: link.outputs(inputs.actuator_voltage),
             hub_torque: link.hub_torque(&inputs),
             motor_torque: link.motor_torque(&inputs),
             hub_acceleration: link.hub_acceleration(&inputs),
-        })
+        };
+        if let Some(c) = self.static_correction(ctx)? {
+            let (accel, voltage) = (outputs.hub_acceleration, inputs.actuator_voltage);
+            outputs.link.strain += c.strain(accel, voltage);
+            outputs.link.tip_deflection += c.tip_deflection(accel, voltage);
+        }
+        Ok(outputs)
     }
 
     /// New parameters first (refused as a whole if the model cannot honour them), then the
@@ -248,6 +261,7 @@ impl Model for Plant {
         if !result? {
             self.frequencies = None;
         }
+        self.correction = None;
         self.params = s.params.clone();
         self.inputs = s.inputs;
         Ok(())

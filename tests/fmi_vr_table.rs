@@ -31,9 +31,10 @@ fn get(f: &Fmu, ty: Type, r: u32) -> (i32, Start) {
 #[test]
 fn the_table_is_the_description() {
     // Facts of the XML as the brief states them, checked against the generated table.
-    // 49 of Co-Simulation, me_modes, and Model Exchange's 133 locals (der(motor_speed) and
-    // 44 slots each of q, q' and q'', every mode of the default mesh).
-    assert_eq!(VARIABLES.len(), 183);
+    // 49 of Co-Simulation, me_modes and me_static_correction, and Model Exchange's 133
+    // locals (der(motor_speed) and 44 slots each of q, q' and q'', every mode of the default
+    // mesh).
+    assert_eq!(VARIABLES.len(), 184);
     let find = |name: &str| VARIABLES.iter().find(|v| v.name == name).unwrap();
     assert_eq!(find("strain").causality, Causality::Output);
     assert_eq!(find("motor_acceleration").causality, Causality::Input);
@@ -63,6 +64,9 @@ fn the_table_is_the_description() {
     );
     assert_eq!(find("me_modes").start, Start::Integer(10));
     assert_eq!(find("me_modes").vr, 210);
+    assert_eq!(find("me_static_correction").vr, 302);
+    assert_eq!(find("me_static_correction").start, Start::Boolean(false));
+    assert_eq!(find("me_static_correction").variability, Variability::Fixed);
     assert_eq!(find("modal_velocity[44]").causality, Causality::Local);
     assert_eq!(find("modal_displacement[44]").vr, 1044);
     assert_eq!(find("modal_velocity[44]").vr, 1144);

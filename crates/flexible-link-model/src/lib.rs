@@ -3,7 +3,8 @@
 //! [`params`] → [`mesh`] → [`assembly`] ([`element`] matrices) → [`modes`] → [`integrator`]
 //! (exact per-mode [`propagator`]s), with the [`actuator`] and [`sensor`] as load and output
 //! vectors; [`link::FlexibleLink`] puts them together and [`hub`] gives the torque on the
-//! shaft. [`newmark`] is the independent check.
+//! shaft. [`newmark`] is the independent check. [`static_correction`] gives a truncated modal
+//! model (Model Exchange's) the quasi-static response of the modes it leaves out.
 
 pub mod actuator;
 pub mod assembly;
@@ -22,6 +23,7 @@ pub mod propagator;
 pub mod recent;
 pub mod sensor;
 pub mod state;
+pub mod static_correction;
 
 pub use actuator::PiezoPatch;
 pub use assembly::Beam;
@@ -34,3 +36,4 @@ pub use newmark::NewmarkIntegrator;
 pub use params::{GaugeElement, HubDrive, ParameterError, Parameters, Preset, Section};
 pub use sensor::StrainGauge;
 pub use state::LinkState;
+pub use static_correction::StaticCorrection;

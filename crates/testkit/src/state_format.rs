@@ -25,6 +25,8 @@ pub struct SerializedState {
     pub params: Parameters,
     /// The plant's own parameter, how many modes Model Exchange makes states.
     pub me_modes: i32,
+    /// The plant's other own parameter, whether Model Exchange adds the static correction.
+    pub me_static_correction: bool,
     /// The inputs last set.
     pub inputs: Inputs,
     /// The model's dynamic state, once the model is built.
