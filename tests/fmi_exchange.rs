@@ -66,14 +66,28 @@ fn rk4_on_the_states_follows_co_simulation_on_the_cycloidal_move() {
     // moment would be 2.7 times Co-Simulation's). The actuator's moment pair bends the beam
     // locally, near the gauge, where ten modes leave 6.3e-2 of the peak strain out
     // (docs/MODEL.md, section Model Exchange).
-    let strain_gap = rk4_against_co_simulation(false, 400.0);
+    let (strain_gap, settled) = rk4_against_co_simulation_with(false, 400.0, false);
     assert!(strain_gap <= 0.1, "400 V: {strain_gap:e}");
+    // The static correction adds the left-out modes' static response to the saturated
+    // voltage: from 0.1 s on, once the kept modes have settled, it removes the gap; at the
+    // voltage's step at t = 0 the beam has not moved yet and it cannot (docs/MODEL.md, section
+    // Static correction).
+    let (whole, corrected) = rk4_against_co_simulation_with(false, 400.0, true);
+    println!("400 V from 0.1 s on: {settled:.2e} plain, {corrected:.2e} corrected ({whole:.2e} over the run)");
+    assert!(settled >= 1e-2, "{settled:e}");
+    assert!(corrected <= 1e-6, "{corrected:e}");
 }
 
 /// The largest strain gap of an RK4 run of the states against Co-Simulation, over the peak
 /// strain; asserts the tip deflection's and θ's agreement.
 fn rk4_against_co_simulation(stiffening: bool, voltage: f64) -> f64 {
-    let case = format!("stiffening {stiffening}, {voltage} V");
+    rk4_against_co_simulation_with(stiffening, voltage, false).0
+}
+
+/// [`rk4_against_co_simulation`] with or without `me_static_correction`: the strain gap over
+/// the run and from 0.1 s on.
+fn rk4_against_co_simulation_with(stiffening: bool, voltage: f64, correction: bool) -> (f64, f64) {
+    let case = format!("stiffening {stiffening}, {voltage} V, correction {correction}");
     let profile = Profile::new(Shape::Cycloidal, FRAC_PI_2, 0.5, 0.0).expect("a valid move");
     let steps = 600; // 0.6 s: the move and the ring-down after it.
     let a: Vec<f64> = (0..=steps)
@@ -93,11 +107,15 @@ fn rk4_against_co_simulation(stiffening: bool, voltage: f64) -> f64 {
 
     // RK4 with 20 steps per input segment: h ω is 0.75 for the tenth mode (ω ≈ 1.5e4
     // rad/s), inside RK4's stability, and its error is far below the truncation's.
-    let f = me_with("rk4", 10, |f| configure(f, stiffening, voltage));
+    let f = me_with("rk4", 10, |f| {
+        configure(f, stiffening, voltage);
+        assert_eq!(f.set_boolean(vr::ME_STATIC_CORRECTION, correction), OK);
+    });
     let (_, mut x) = f.continuous_states(N);
     let sub = 20;
     let h = H / sub as f64;
     let mut worst = [0.0f64; 3];
+    let mut settled = 0.0f64;
     for k in 0..steps {
         for j in 0..sub {
             let t = k as f64 * H + j as f64 * h;
@@ -118,6 +136,9 @@ fn rk4_against_co_simulation(stiffening: bool, voltage: f64) -> f64 {
         for (w, (me, cs)) in worst.iter_mut().zip(row.iter().zip(&cs_rows[k + 1])) {
             *w = w.max((me - cs).abs());
         }
+        if k + 1 >= 100 {
+            settled = settled.max((row[0] - cs_rows[k + 1][0]).abs());
+        }
     }
     let peak = |i: usize| cs_rows.iter().map(|r| r[i].abs()).fold(0.0, f64::max);
     assert!(peak(0) > 1e-5, "{case}: the move bends the link");
@@ -130,7 +151,7 @@ fn rk4_against_co_simulation(stiffening: bool, voltage: f64) -> f64 {
     let tip = if voltage == 0.0 { 1e-4 } else { 1e-3 };
     assert!(worst[1] <= tip * peak(1), "{case}: tip");
     assert!(worst[2] <= 1e-9, "{case}: motor angle");
-    worst[0] / peak(0)
+    (worst[0] / peak(0), settled / peak(0))
 }
 
 #[test]

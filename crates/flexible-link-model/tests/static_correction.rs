@@ -242,12 +242,14 @@ const DEFAULT_BOUND: f64 = 1e-4;
 
 /// The truncation table with and without the static correction (printed with
 /// `--nocapture`; docs/MODEL.md, section Static correction, quotes it): n = 2, 4, 6, 10 and all
-/// on the cycloidal 90° in 0.5 s, the showcase's bang-bang 90° in 0.3 s, the cycloidal move
-/// with 400 V held from the start (saturated to 150 V; over the whole run and from 0.1 s on)
-/// and the actuator alone, driven by a smooth 0.5 s pulse of 400 sin²(πt/0.5) V (saturated
-/// between 0.13 and 0.37 s). Fails if the default's figure leaves its bound, if the
-/// correction does not improve ten modes tenfold on the cycloidal move and under the smooth
-/// pulse, or if all modes are not exact.
+/// on the cycloidal 90° in 0.5 s, the showcase's bang-bang 90° in 0.3 s (over the run and
+/// from 1 ms on), the cycloidal move with 400 V held from the start (saturated to 150 V; from
+/// 1 ms on, past the instant of the voltage's step where the beam has not moved and the
+/// correction is already static, and from 0.1 s on) and the actuator alone, driven by a smooth
+/// 0.5 s pulse of 400 sin²(πt/0.5) V (saturated between 0.13 and 0.37 s). Fails if the
+/// default's figure leaves its bound, if the correction does not improve ten modes tenfold on
+/// the cycloidal move, under 400 V from 1 ms on and under the pulse, or if all modes are not
+/// exact.
 #[test]
 fn truncation_table_with_and_without_the_static_correction() {
     let link = FlexibleLink::new(&Parameters::default()).unwrap();
@@ -275,13 +277,19 @@ fn truncation_table_with_and_without_the_static_correction() {
             from: 0.0,
         },
         Case {
-            name: "cycloidal, 400 V held",
-            acceleration: &cycloidal,
-            voltage: &held,
-            from: 0.0,
+            name: "bang-bang, from 1 ms on",
+            acceleration: &bang_bang,
+            voltage: &none,
+            from: 1e-3,
         },
         Case {
-            name: "the same from 0.1 s on",
+            name: "cycloidal, 400 V held, from 1 ms on",
+            acceleration: &cycloidal,
+            voltage: &held,
+            from: 1e-3,
+        },
+        Case {
+            name: "cycloidal, 400 V held, from 0.1 s on",
             acceleration: &cycloidal,
             voltage: &held,
             from: 0.1,
@@ -315,7 +323,7 @@ fn truncation_table_with_and_without_the_static_correction() {
     }
     let ten = counts.iter().position(|&n| n == 10).unwrap();
     assert!(table[0][ten].0 <= DEFAULT_BOUND, "{:e}", table[0][ten].0);
-    for case in [0, 4] {
+    for case in [0, 3, 5] {
         let (off, on) = table[case][ten];
         assert!(on <= 0.1 * off, "{}: {off:e} / {on:e}", cases[case].name);
     }
