@@ -20,7 +20,7 @@ pub mod params;
 pub mod plant;
 
 pub use fmi2_export::{Causality, Description, Start, Type, Variability, Variable};
-pub use params::{PlantParameters, MODAL_SLOTS};
+pub use params::{PlantParameters, DEFAULT_ME_MODES, MODAL_SLOTS};
 pub use plant::{Plant, PlantOutputs, PlantSnapshot};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
@@ -28,7 +28,7 @@ include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 /// The first bytes of the plant's serialized FMU states.
 pub const STATE_MAGIC: [u8; 8] = *b"FLPZSTAT";
 /// Bump when [`PlantSnapshot`] changes: older bytes are then refused rather than misread.
-pub const STATE_FORMAT_VERSION: u32 = 4;
+pub const STATE_FORMAT_VERSION: u32 = 5;
 
 /// The plant's FMU states as bytes (the format of `fmi2SerializeFMUstate`).
 pub mod state {

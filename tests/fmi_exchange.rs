@@ -12,8 +12,10 @@ use motion_laws::{Profile, Shape};
 
 static FUNCTIONS: Functions = in_process_functions!();
 
-/// θ, θ̇ and ten slots each of q and q̇.
-const N: usize = 22;
+/// θ, θ̇ and the slots of q and q̇.
+const N: usize = flexible_link_piezo::exchange::STATES;
+/// Where the slots of q̇ start in the state vector.
+const V: usize = 2 + MODAL_SLOTS;
 /// The communication step of the Co-Simulation run and the input's sampling [s].
 const H: f64 = 1e-3;
 
@@ -64,14 +66,28 @@ fn rk4_on_the_states_follows_co_simulation_on_the_cycloidal_move() {
     // moment would be 2.7 times Co-Simulation's). The actuator's moment pair bends the beam
     // locally, near the gauge, where ten modes leave 6.3e-2 of the peak strain out
     // (docs/MODEL.md, section Model Exchange).
-    let strain_gap = rk4_against_co_simulation(false, 400.0);
+    let (strain_gap, settled) = rk4_against_co_simulation_with(false, 400.0, false);
     assert!(strain_gap <= 0.1, "400 V: {strain_gap:e}");
+    // The static correction adds the left-out modes' static response to the saturated
+    // voltage: from 0.1 s on, once the kept modes have settled, it removes the gap; at the
+    // voltage's step at t = 0 the beam has not moved yet and it cannot (docs/MODEL.md, section
+    // Static correction).
+    let (whole, corrected) = rk4_against_co_simulation_with(false, 400.0, true);
+    println!("400 V from 0.1 s on: {settled:.2e} plain, {corrected:.2e} corrected ({whole:.2e} over the run)");
+    assert!(settled >= 1e-2, "{settled:e}");
+    assert!(corrected <= 1e-6, "{corrected:e}");
 }
 
 /// The largest strain gap of an RK4 run of the states against Co-Simulation, over the peak
 /// strain; asserts the tip deflection's and θ's agreement.
 fn rk4_against_co_simulation(stiffening: bool, voltage: f64) -> f64 {
-    let case = format!("stiffening {stiffening}, {voltage} V");
+    rk4_against_co_simulation_with(stiffening, voltage, false).0
+}
+
+/// [`rk4_against_co_simulation`] with or without `me_static_correction`: the strain gap over
+/// the run and from 0.1 s on.
+fn rk4_against_co_simulation_with(stiffening: bool, voltage: f64, correction: bool) -> (f64, f64) {
+    let case = format!("stiffening {stiffening}, {voltage} V, correction {correction}");
     let profile = Profile::new(Shape::Cycloidal, FRAC_PI_2, 0.5, 0.0).expect("a valid move");
     let steps = 600; // 0.6 s: the move and the ring-down after it.
     let a: Vec<f64> = (0..=steps)
@@ -91,11 +107,15 @@ fn rk4_against_co_simulation(stiffening: bool, voltage: f64) -> f64 {
 
     // RK4 with 20 steps per input segment: h ω is 0.75 for the tenth mode (ω ≈ 1.5e4
     // rad/s), inside RK4's stability, and its error is far below the truncation's.
-    let f = me_with("rk4", 10, |f| configure(f, stiffening, voltage));
+    let f = me_with("rk4", 10, |f| {
+        configure(f, stiffening, voltage);
+        assert_eq!(f.set_boolean(vr::ME_STATIC_CORRECTION, correction), OK);
+    });
     let (_, mut x) = f.continuous_states(N);
     let sub = 20;
     let h = H / sub as f64;
     let mut worst = [0.0f64; 3];
+    let mut settled = 0.0f64;
     for k in 0..steps {
         for j in 0..sub {
             let t = k as f64 * H + j as f64 * h;
@@ -116,6 +136,9 @@ fn rk4_against_co_simulation(stiffening: bool, voltage: f64) -> f64 {
         for (w, (me, cs)) in worst.iter_mut().zip(row.iter().zip(&cs_rows[k + 1])) {
             *w = w.max((me - cs).abs());
         }
+        if k + 1 >= 100 {
+            settled = settled.max((row[0] - cs_rows[k + 1][0]).abs());
+        }
     }
     let peak = |i: usize| cs_rows.iter().map(|r| r[i].abs()).fold(0.0, f64::max);
     assert!(peak(0) > 1e-5, "{case}: the move bends the link");
@@ -128,7 +151,7 @@ fn rk4_against_co_simulation(stiffening: bool, voltage: f64) -> f64 {
     let tip = if voltage == 0.0 { 1e-4 } else { 1e-3 };
     assert!(worst[1] <= tip * peak(1), "{case}: tip");
     assert!(worst[2] <= 1e-9, "{case}: motor angle");
-    worst[0] / peak(0)
+    (worst[0] / peak(0), settled / peak(0))
 }
 
 #[test]
@@ -141,13 +164,61 @@ fn the_modal_forcing_is_the_saturated_moment_pair() {
         rates(&f, 0.0, &[0.0; N], 0.0)
     };
     let (d50, d100, d150, d400) = (at(50.0), at(100.0), at(150.0), at(400.0));
-    assert!(d100[12].abs() > 0.0, "the actuator loads mode 1");
-    for i in 12..N {
+    assert!(d100[V].abs() > 0.0, "the actuator loads mode 1");
+    for i in V..N {
         assert!(
             (d100[i] - 2.0 * d50[i]).abs() <= 1e-12 * d100[i].abs(),
             "state {i}"
         );
         assert_eq!(d400[i], d150[i], "state {i}: saturated at 150 V");
+    }
+}
+
+#[test]
+fn all_modes_give_every_mode_the_model_s_equations() {
+    // me_modes = 44 keeps every mode of the default mesh. With stiffening, which couples
+    // every mode to every other, q'' of the states is the physics crate's full-state modal
+    // acceleration (the one Co-Simulation's locals read), a second evaluation of the same
+    // equations: to rounding of the largest term, ω²q.
+    let f = me_with("all", MODAL_SLOTS as i32, |f| configure(f, true, 80.0));
+    let params = model::Parameters {
+        geometric_stiffening: true,
+        ..model::Parameters::default()
+    };
+    let link = model::FlexibleLink::new(&params).unwrap();
+    assert_eq!(
+        link.integrator().mode_count(),
+        MODAL_SLOTS,
+        "44 = all modes"
+    );
+    let mut x = [0.0; N];
+    x[0] = 0.2;
+    x[1] = 3.0;
+    for i in 0..MODAL_SLOTS {
+        x[2 + i] = 1e-7 / (i + 1) as f64;
+        x[V + i] = -1e-5 / (i + 1) as f64;
+    }
+    let dx = rates(&f, 0.1, &x, 7.0);
+    let state = model::LinkState {
+        motor_angle: x[0],
+        motor_speed: x[1],
+        q: x[2..V].to_vec(),
+        q_dot: x[V..].to_vec(),
+    };
+    let expected = link
+        .integrator()
+        .modal_acceleration(&state, 7.0, link.actuator_moment(80.0));
+    let omega2 = link.integrator().eigenvalues();
+    for i in 0..MODAL_SLOTS {
+        assert_eq!(dx[2 + i], x[V + i], "q' of mode {}", i + 1);
+        let scale = omega2[i] * x[2 + i].abs();
+        assert!(
+            (dx[V + i] - expected[i]).abs() <= 1e-12 * scale,
+            "mode {}: {} against {}",
+            i + 1,
+            dx[V + i],
+            expected[i]
+        );
     }
 }
 
@@ -159,25 +230,25 @@ fn slots_past_me_modes_stay_zero_with_zero_derivative() {
     x[1] = 2.0;
     for i in 0..10 {
         x[2 + i] = 1e-6 / (i + 1) as f64;
-        x[12 + i] = 1e-4 / (i + 1) as f64;
+        x[V + i] = 1e-4 / (i + 1) as f64;
     }
     let d3 = rates(&three, 0.1, &x, 5.0);
     let d10 = rates(&ten, 0.1, &x, 5.0);
     let (_, x3) = three.continuous_states(N);
     for i in 3..10 {
-        assert_eq!((x3[2 + i], x3[12 + i]), (0.0, 0.0), "slot {}", i + 1);
-        assert_eq!((d3[2 + i], d3[12 + i]), (0.0, 0.0), "slot {}", i + 1);
+        assert_eq!((x3[2 + i], x3[V + i]), (0.0, 0.0), "slot {}", i + 1);
+        assert_eq!((d3[2 + i], d3[V + i]), (0.0, 0.0), "slot {}", i + 1);
         let q = three.get_real(1001 + i as u32);
         assert_eq!(q, 0.0, "modal_displacement[{}]", i + 1);
     }
     // Without stiffening the modes are uncoupled: an active mode's rate is the same with
     // three modes kept as with ten, and so are θ̇ and θ̈.
-    for i in [0, 1, 2, 12, 13, 14] {
+    for i in [0, 1, 2, V, V + 1, V + 2] {
         assert_eq!(d3[i], d10[i], "state {i}");
     }
     assert_eq!(d3[1], 5.0);
     assert_eq!(three.get_real(vr::DER_MOTOR_SPEED_), 5.0);
-    assert_eq!(three.get_real(1021), d3[12], "der(modal_velocity[1])");
+    assert_eq!(three.get_real(1201), d3[V], "der(modal_velocity[1])");
 }
 
 #[test]
@@ -194,8 +265,28 @@ fn torque_mode_and_me_modes_out_of_range_are_refused() {
     assert_eq!(f.set_integer(vr::HUB_DRIVE, 2), OK);
     assert_eq!(f.initialise(&[]), ERROR);
     assert!(f.log().contains("hub_drive = 2"), "{}", f.log());
-    assert_eq!(f.set_integer(vr::ME_MODES, 11), ERROR, "max is 10");
+    assert_eq!(f.set_integer(vr::ME_MODES, 45), ERROR, "max is 44");
     assert_eq!(f.set_integer(vr::ME_MODES, 0), ERROR, "min is 1");
+}
+
+#[test]
+fn more_modes_than_the_mesh_has_are_refused_at_initialisation() {
+    // Model I's mesh has 12 modes: 12 is all of them, 13 is refused, naming me_modes and 13.
+    for (me_modes, status) in [(12, OK), (13, ERROR)] {
+        let f = Fmu::instantiate_model_exchange(&FUNCTIONS, GUID, "model I");
+        assert_eq!(f.set_integer(vr::MODEL, 1), OK);
+        assert_eq!(f.set_integer(vr::ME_MODES, me_modes), OK);
+        assert_eq!(f.initialise(&[]), status, "{me_modes}: {}", f.log());
+        if status == ERROR {
+            assert!(
+                f.log()
+                    .contains("fmi2ExitInitializationMode: me_modes = 13")
+                    && f.log().contains("only 12 modes"),
+                "{}",
+                f.log()
+            );
+        }
+    }
 }
 
 #[test]
@@ -218,7 +309,7 @@ fn an_fmu_state_keeps_the_continuous_states() {
     x[0] = 0.3;
     x[1] = 1.5;
     x[2] = 1e-5;
-    x[12] = -2e-4;
+    x[V] = -2e-4;
     assert_eq!(f.set_continuous_states(&x), OK);
     let s = f.get_state();
     let moved = [0.0; N];
