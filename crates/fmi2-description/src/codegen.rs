@@ -311,12 +311,21 @@ pub fn generate(md: &ModelDescription, source: &str) -> Result<String, String> {
     )
     .unwrap();
     let (states, indicators) = model_exchange_sizes(md)?;
+    let plan = crate::fmi3::plan(md);
+    let arrays: Vec<String> = plan
+        .arrays
+        .iter()
+        .map(|a| format!("({}, {})", a.vr, a.len))
+        .collect();
     writeln!(
         s,
         "pub const DESCRIPTION: Description = Description {{ guid: GUID, model_identifier: \
          MODEL_IDENTIFIER, variables: VARIABLES, log_categories: LOG_CATEGORIES, \
-         model_exchange: {}, continuous_states: {states}, event_indicators: {indicators} }};",
-        md.has_model_exchange
+         model_exchange: {}, continuous_states: {states}, event_indicators: {indicators}, \
+         fmi3_time: {}, fmi3_arrays: &[{}] }};",
+        md.has_model_exchange,
+        plan.time_vr,
+        arrays.join(", ")
     )
     .unwrap();
     Ok(s)

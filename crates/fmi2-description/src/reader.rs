@@ -1,7 +1,13 @@
-//! Reading an FMI 2.0 `modelDescription.xml` with quick-xml: the model's identity, its
-//! Co-Simulation flags and Model Exchange identifier, the default experiment, the log
-//! categories, every scalar variable with its causality, variability, type, unit, start value
-//! and bounds, and the model structure's continuous-state derivatives.
+//! Reading an FMI 2.0 or FMI 3.0 `modelDescription.xml` with quick-xml: the model's identity,
+//! its Co-Simulation and Model Exchange flags, the default experiment, the unit definitions,
+//! the log categories, every variable with its causality, variability, type, unit, start value,
+//! bounds, state derivative and array dimensions, and the model structure.
+//!
+//! Both versions land in the same [`ModelDescription`]: an FMI 3.0 `instantiationToken` is
+//! read as the guid, a `<Float64 …>` variable as one of type `Float64`, and the model
+//! structure's entries keep their element name and reference as written (an FMI 2.0
+//! `<Outputs><Unknown index>` is an index into the variables, an FMI 3.0
+//! `<Output valueReference>` a value reference).
 
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
@@ -33,6 +39,35 @@ pub struct Variable {
     pub min: Option<String>,
     /// The type element's `max`, as written.
     pub max: Option<String>,
+    /// The `derivative` attribute, as written: the index of the state (FMI 2.0) or its value
+    /// reference (FMI 3.0) whose derivative this variable is.
+    pub derivative: Option<String>,
+    /// The `start` of each `<Dimension>` of an FMI 3.0 array variable (empty for a scalar).
+    pub dimensions: Vec<String>,
+}
+
+/// One `<Unit>` of the UnitDefinitions.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct UnitDefinition {
+    /// Its name.
+    pub name: String,
+    /// The attributes of its `<BaseUnit>` (exponents, `factor`, `offset`), if it has one.
+    pub base_unit: Option<Vec<(String, String)>>,
+}
+
+/// One entry of the `<ModelStructure>`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Unknown {
+    /// What it lists: `Outputs`, `Derivatives` or `InitialUnknowns` (FMI 2.0, the parent of the
+    /// `<Unknown>`), or `Output`, `ContinuousStateDerivative`, `ClockedState`,
+    /// `InitialUnknown` or `EventIndicator` (FMI 3.0, the element itself).
+    pub kind: String,
+    /// The variable: its `index` (FMI 2.0) or its `valueReference` (FMI 3.0), as written.
+    pub reference: String,
+    /// `dependencies`, as written (None when absent, which differs from empty).
+    pub dependencies: Option<String>,
+    /// `dependenciesKind`, as written.
+    pub dependencies_kind: Option<String>,
 }
 
 /// The `<DefaultExperiment>` attributes.
@@ -67,19 +102,28 @@ pub struct ModelDescription {
     pub cs_model_identifier: Option<String>,
     /// Every attribute of `<CoSimulation>` but the identifier, in document order.
     pub cs_flags: Vec<(String, String)>,
+    /// Every attribute of `<ModelExchange>` but the identifier, in document order.
+    pub me_flags: Vec<(String, String)>,
+    /// `variableNamingConvention`, if written.
+    pub variable_naming_convention: Option<String>,
     /// Whether the description also declares `<ModelExchange>`.
     pub has_model_exchange: bool,
     /// `modelIdentifier` of the `<ModelExchange>` element, if there is one.
     pub me_model_identifier: Option<String>,
     /// `numberOfEventIndicators` of the root element, as written.
     pub number_of_event_indicators: Option<String>,
-    /// The `index` of each `<ModelStructure><Derivatives><Unknown>`, as written, in document
-    /// order: one per continuous state.
+    /// The `index` of each `<ModelStructure><Derivatives><Unknown>` (FMI 2.0) or the
+    /// `valueReference` of each `<ContinuousStateDerivative>` (FMI 3.0), as written, in
+    /// document order: one per continuous state.
     pub derivatives: Vec<String>,
+    /// Every entry of the `<ModelStructure>`, in document order.
+    pub structure: Vec<Unknown>,
     /// The `<DefaultExperiment>`, if any.
     pub default_experiment: Option<DefaultExperiment>,
     /// `<Unit name=…>` of the UnitDefinitions, in document order.
     pub units: Vec<String>,
+    /// The same units with their base units.
+    pub unit_definitions: Vec<UnitDefinition>,
     /// `(name, description)` of each `<Category>` of the LogCategories, in document order.
     pub log_categories: Vec<(String, String)>,
     /// Every `<ScalarVariable>`, in document order (index = position + 1).
@@ -124,6 +168,34 @@ type Attrs = BTreeMap<String, String>;
 
 const TYPE_ELEMENTS: [&str; 5] = ["Real", "Integer", "Boolean", "String", "Enumeration"];
 
+/// The FMI 3.0 variable elements (each a variable itself, directly in `<ModelVariables>`).
+const FMI3_TYPES: [&str; 15] = [
+    "Float32",
+    "Float64",
+    "Int8",
+    "UInt8",
+    "Int16",
+    "UInt16",
+    "Int32",
+    "UInt32",
+    "Int64",
+    "UInt64",
+    "Boolean",
+    "String",
+    "Binary",
+    "Enumeration",
+    "Clock",
+];
+
+/// The FMI 3.0 model structure's elements.
+const FMI3_STRUCTURE: [&str; 5] = [
+    "Output",
+    "ContinuousStateDerivative",
+    "ClockedState",
+    "InitialUnknown",
+    "EventIndicator",
+];
+
 impl ModelDescription {
     /// Parses the text of a model description. Checks only what this tool relies on.
     pub fn parse(xml: &str) -> Result<Self, DescriptionError> {
@@ -136,6 +208,7 @@ impl ModelDescription {
         let mut current_simple_type: Option<String> = None;
         let mut current_var: Option<(Attrs, Option<Attrs>)> = None;
         let mut declared_types: Vec<Option<String>> = Vec::new();
+        let mut dimensions: Vec<String> = Vec::new();
         let mut saw_root = false;
 
         loop {
@@ -155,6 +228,17 @@ impl ModelDescription {
                             declared_types.push(declared);
                         }
                         Some("SimpleType") => current_simple_type = None,
+                        Some(t)
+                            if path.last().map(String::as_str) == Some("ModelVariables")
+                                && FMI3_TYPES.contains(&t) =>
+                        {
+                            let (attrs, ty) = current_var.take().expect("open FMI 3.0 variable");
+                            let dims = std::mem::take(&mut dimensions);
+                            let (mut v, declared) = Self::variable(attrs, ty)?;
+                            v.dimensions = dims;
+                            md.variables.push(v);
+                            declared_types.push(declared);
+                        }
                         _ => {}
                     }
                     continue;
@@ -177,7 +261,10 @@ impl ModelDescription {
                     let get = |k: &str| attrs.get(k).cloned();
                     md.fmi_version = get("fmiVersion").unwrap_or_default();
                     md.model_name = get("modelName").unwrap_or_default();
-                    md.guid = get("guid").unwrap_or_default();
+                    md.guid = get("guid")
+                        .or_else(|| get("instantiationToken"))
+                        .unwrap_or_default();
+                    md.variable_naming_convention = get("variableNamingConvention");
                     md.description = get("description").unwrap_or_default();
                     md.version = get("version");
                     md.generation_tool = get("generationTool");
@@ -198,13 +285,56 @@ impl ModelDescription {
                 (Some("fmiModelDescription"), "ModelExchange") => {
                     md.has_model_exchange = true;
                     md.me_model_identifier = attrs.get("modelIdentifier").cloned();
+                    md.me_flags = attrs
+                        .into_iter()
+                        .filter(|(k, _)| k != "modelIdentifier")
+                        .collect();
                 }
-                (Some("Derivatives"), "Unknown")
+                (Some(list), "Unknown")
                     if path.len() >= 2 && path[path.len() - 2] == "ModelStructure" =>
                 {
-                    md.derivatives
-                        .push(attrs.get("index").cloned().unwrap_or_default());
+                    let reference = attrs.get("index").cloned().unwrap_or_default();
+                    if list == "Derivatives" {
+                        md.derivatives.push(reference.clone());
+                    }
+                    md.structure.push(Unknown {
+                        kind: list.to_string(),
+                        reference,
+                        dependencies: attrs.get("dependencies").cloned(),
+                        dependencies_kind: attrs.get("dependenciesKind").cloned(),
+                    });
                 }
+                (Some("ModelStructure"), kind) if FMI3_STRUCTURE.contains(&kind) => {
+                    let reference = attrs.get("valueReference").cloned().unwrap_or_default();
+                    if kind == "ContinuousStateDerivative" {
+                        md.derivatives.push(reference.clone());
+                    }
+                    md.structure.push(Unknown {
+                        kind: kind.to_string(),
+                        reference,
+                        dependencies: attrs.get("dependencies").cloned(),
+                        dependencies_kind: attrs.get("dependenciesKind").cloned(),
+                    });
+                }
+                (Some("ModelVariables"), t) if FMI3_TYPES.contains(&t) => {
+                    let mut a = attrs.clone();
+                    a.insert("#type".into(), t.to_string());
+                    current_var = Some((attrs, Some(a)));
+                    if is_empty {
+                        let (attrs, ty) = current_var.take().expect("just set");
+                        let (v, declared) = Self::variable(attrs, ty)?;
+                        md.variables.push(v);
+                        declared_types.push(declared);
+                    }
+                }
+                (Some(t), "Dimension") if FMI3_TYPES.contains(&t) => match attrs.get("start") {
+                    Some(n) => dimensions.push(n.clone()),
+                    None => {
+                        return err(
+                            "a <Dimension> without start (the glue's arrays have fixed sizes)",
+                        )
+                    }
+                },
                 (Some("fmiModelDescription"), "DefaultExperiment") => {
                     let get = |k: &str| attrs.get(k).cloned();
                     md.default_experiment = Some(DefaultExperiment {
@@ -217,6 +347,15 @@ impl ModelDescription {
                 (Some("UnitDefinitions"), "Unit") => {
                     if let Some(n) = attrs.get("name") {
                         md.units.push(n.clone());
+                        md.unit_definitions.push(UnitDefinition {
+                            name: n.clone(),
+                            base_unit: None,
+                        });
+                    }
+                }
+                (Some("Unit"), "BaseUnit") => {
+                    if let Some(u) = md.unit_definitions.last_mut() {
+                        u.base_unit = Some(attrs.into_iter().collect());
                     }
                 }
                 (Some("LogCategories"), "Category") => {
@@ -298,6 +437,8 @@ impl ModelDescription {
                 start: ty.remove("start"),
                 min: ty.remove("min"),
                 max: ty.remove("max"),
+                derivative: ty.remove("derivative"),
+                dimensions: Vec::new(),
             },
             ty.remove("declaredType"),
         ))

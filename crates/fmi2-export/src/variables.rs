@@ -132,6 +132,12 @@ pub struct Description {
     pub continuous_states: usize,
     /// `numberOfEventIndicators`.
     pub event_indicators: usize,
+    /// The value reference of `time`, the independent variable of the FMI 3.0 description
+    /// generated from this one (`fmi2_description::fmi3`).
+    pub fmi3_time: u32,
+    /// The FMI 3.0 description's array variables as `(value reference, elements)`: the array
+    /// of value reference `vr` stands for this table's variables `vr`, `vr + 1`, …, in order.
+    pub fmi3_arrays: &'static [(u32, u32)],
 }
 
 /// The variable with value reference `vr` in `table`, if there is one.

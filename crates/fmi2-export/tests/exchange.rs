@@ -128,6 +128,8 @@ impl Model for Decay {
         model_exchange: true,
         continuous_states: 1,
         event_indicators: 1,
+        fmi3_time: 9999,
+        fmi3_arrays: &[],
     };
     const STATE_MAGIC: [u8; 8] = *b"DECAYSTA";
     const STATE_FORMAT_VERSION: u32 = 1;

@@ -31,6 +31,8 @@ impl Model for Clock {
         model_exchange: false,
         continuous_states: 0,
         event_indicators: 0,
+        fmi3_time: 9999,
+        fmi3_arrays: &[],
     };
     const STATE_MAGIC: [u8; 8] = *b"CLOCKSTA";
     const STATE_FORMAT_VERSION: u32 = 1;

@@ -113,6 +113,8 @@ const DESCRIPTION: Description = Description {
     model_exchange: false,
     continuous_states: 0,
     event_indicators: 0,
+    fmi3_time: 9999,
+    fmi3_arrays: &[],
 };
 
 /// The parameters as set.

@@ -1,0 +1,193 @@
+//! The FMI 3.0 descriptions generated from the FMUs' FMI 2.0 ones, compared with them variable
+//! by variable, and the check of one against the other shown to refuse a disagreement.
+
+use std::path::{Path, PathBuf};
+
+use fmi2_description::{check_fmi3, fmi3_model_description, ModelDescription, Variable};
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Every FMU's FMI 2.0 description: the root package's and one per folder of `fmus/`.
+fn descriptions() -> Vec<(PathBuf, String)> {
+    let mut out = vec![workspace().join("modelDescription.xml")];
+    for entry in std::fs::read_dir(workspace().join("fmus")).unwrap() {
+        let xml = entry.unwrap().path().join("modelDescription.xml");
+        if xml.exists() {
+            out.push(xml);
+        }
+    }
+    out.into_iter()
+        .map(|p| {
+            let xml = read(&p);
+            (p, xml)
+        })
+        .collect()
+}
+
+/// The FMI 3.0 type element the FMI 3.0 standard gives each FMI 2.0 type (FMI 3.0 §2.4.7).
+fn fmi3_type(fmi2: &str) -> &'static str {
+    match fmi2 {
+        "Real" => "Float64",
+        "Integer" => "Int32",
+        "Boolean" => "Boolean",
+        other => panic!("no FMI 3.0 type for {other}"),
+    }
+}
+
+/// Compares the two descriptions variable by variable, writing out what each FMI 2.0 variable
+/// must be in FMI 3.0: an array `natural_frequency` of 5 under element 1's value reference in
+/// the plant, every other variable itself.
+fn compare(fmi2: &ModelDescription, fmi3: &ModelDescription, arrays: &[(&str, u32, usize)]) {
+    let named = |n: &str| -> &Variable {
+        fmi3.variable_named(n)
+            .unwrap_or_else(|| panic!("{n} missing in FMI 3.0"))
+    };
+    for v in &fmi2.variables {
+        let array = arrays
+            .iter()
+            .find(|(base, _, len)| (1..=*len).any(|k| v.name == format!("{base}[{k}]")));
+        let w = match array {
+            Some(&(base, vr, len)) => {
+                let w = named(base);
+                assert_eq!(w.value_reference, vr, "{}", v.name);
+                assert_eq!(w.dimensions, vec![len.to_string()], "{}", v.name);
+                assert!(
+                    fmi3.variable_named(&v.name).is_none(),
+                    "{} is an element, not a variable",
+                    v.name
+                );
+                w
+            }
+            None => {
+                let w = named(&v.name);
+                assert_eq!(w.value_reference, v.value_reference, "{}", v.name);
+                assert!(w.dimensions.is_empty(), "{}", v.name);
+                w
+            }
+        };
+        assert_eq!(w.type_name, fmi3_type(&v.type_name), "{}", v.name);
+        assert_eq!(w.causality, v.causality, "{}", v.name);
+        assert_eq!(w.variability, v.variability, "{}", v.name);
+        assert_eq!(w.initial, v.initial, "{}", v.name);
+        assert_eq!(w.unit, v.unit, "{}", v.name);
+        assert_eq!((&w.min, &w.max), (&v.min, &v.max), "{}", v.name);
+        if v.type_name != "Boolean" {
+            assert_eq!(w.start, v.start, "{}", v.name);
+        }
+        // The derivative's state by value reference, not by index.
+        let state = v.derivative.as_ref().map(|d| {
+            let i: usize = d.parse().unwrap();
+            fmi2.variables[i - 1].value_reference.to_string()
+        });
+        assert_eq!(w.derivative, state, "{}", v.name);
+    }
+    let elements: usize = arrays.iter().map(|a| a.2 - 1).sum();
+    // time, plus every variable, minus the elements folded into arrays.
+    assert_eq!(fmi3.variables.len(), fmi2.variables.len() + 1 - elements);
+    let time = fmi3.variable_named("time").expect("time");
+    assert_eq!(
+        (time.causality.as_str(), time.type_name.as_str()),
+        ("independent", "Float64")
+    );
+    assert!(fmi2
+        .variables
+        .iter()
+        .all(|v| v.value_reference != time.value_reference));
+    assert_eq!(fmi3.guid, fmi2.guid, "instantiationToken = guid");
+    assert_eq!(fmi3.unit_definitions, fmi2.unit_definitions);
+    let kinds =
+        |md: &ModelDescription, k: &str| md.structure.iter().filter(|u| u.kind == k).count();
+    assert_eq!(kinds(fmi3, "Output"), kinds(fmi2, "Outputs"));
+    assert_eq!(
+        kinds(fmi3, "ContinuousStateDerivative"),
+        kinds(fmi2, "Derivatives")
+    );
+    assert_eq!(
+        kinds(fmi3, "InitialUnknown"),
+        kinds(fmi2, "InitialUnknowns") - elements
+    );
+}
+
+#[test]
+fn the_plants_fmi3_description_has_the_fmi2_variables_one_by_one() {
+    let xml = read(&workspace().join("modelDescription.xml"));
+    let fmi2 = ModelDescription::parse(&xml).unwrap();
+    let fmi3 = ModelDescription::parse(&fmi3_model_description(&xml).unwrap()).unwrap();
+    assert_eq!(fmi3.fmi_version, "3.0");
+    compare(&fmi2, &fmi3, &[("natural_frequency", 20, 5)]);
+    // The modal states stay scalars: they are the Model Exchange states.
+    assert!(fmi3.variable_named("modal_displacement[1]").is_some());
+    // Dependencies on natural_frequency's elements name the array once; the strain's on the
+    // modal displacements name their value references.
+    let strain = fmi3
+        .structure
+        .iter()
+        .find(|u| u.kind == "Output" && u.reference == "10")
+        .unwrap();
+    assert_eq!(
+        strain.dependencies.as_deref(),
+        Some("1001 1002 1003 1004 1005 1006 1007 1008 1009 1010")
+    );
+    let nf: Vec<_> = fmi3
+        .structure
+        .iter()
+        .filter(|u| u.kind == "InitialUnknown" && u.reference == "20")
+        .collect();
+    assert_eq!(nf.len(), 1);
+}
+
+#[test]
+fn every_fmus_fmi3_description_is_generated_and_matches() {
+    let all = descriptions();
+    assert!(all.len() >= 4, "{all:?}");
+    for (path, xml) in all {
+        let fmi2 = ModelDescription::parse(&xml).unwrap();
+        let fmi3 = fmi3_model_description(&xml).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+        let fmi3 = ModelDescription::parse(&fmi3).unwrap();
+        let arrays: &[(&str, u32, usize)] = if fmi2.variable_named("natural_frequency[1]").is_some()
+        {
+            &[("natural_frequency", 20, 5)]
+        } else {
+            &[]
+        };
+        compare(&fmi2, &fmi3, arrays);
+    }
+}
+
+#[test]
+fn the_check_refuses_a_description_that_disagrees() {
+    let xml = read(&workspace().join("modelDescription.xml"));
+    let fmi2 = ModelDescription::parse(&xml).unwrap();
+    let good = fmi3_model_description(&xml).unwrap();
+    check_fmi3(&fmi2, &ModelDescription::parse(&good).unwrap()).unwrap();
+    for (from, to, why) in [
+        (
+            r#"name="link_length" valueReference="100""#,
+            r#"name="link_length" valueReference="99""#,
+            "link_length",
+        ),
+        (
+            r#"<Dimension start="5"/>"#,
+            r#"<Dimension start="4"/>"#,
+            "natural_frequency[5]",
+        ),
+        (
+            r#"start="70.3e9""#,
+            r#"start="70.4e9""#,
+            "link_youngs_modulus",
+        ),
+        (r#"<Int32 name="model""#, r#"<Int64 name="model""#, "model"),
+        (r#"name="time""#, r#"name="t""#, "time"),
+    ] {
+        assert!(good.contains(from), "{from}");
+        let bad = ModelDescription::parse(&good.replacen(from, to, 1)).unwrap();
+        let e = check_fmi3(&fmi2, &bad).unwrap_err();
+        assert!(e.contains(why), "{from} -> {to}: {e}");
+    }
+}
