@@ -3,6 +3,8 @@
 /// Emits, at the root of the invoking crate, the FMI 2.0 Co-Simulation and Model Exchange
 /// functions
 /// (`#[no_mangle] pub unsafe extern "C" fn fmi2…`) of the [`Model`](crate::Model) type given,
+/// and the FMI 3.0 ones ([`export_fmi3!`](crate::export_fmi3): one binary serves both
+/// versions, their symbols do not clash),
 /// each delegating to the generic function of this crate, and each checked at compile time
 /// against `fmi-sys`'s `fmi2…TYPE` typedef (the `const _` lines). Invoke it once per FMU crate.
 ///
@@ -251,7 +253,7 @@ macro_rules! export_fmi2 {
             c: $crate::fmi_sys::fmi2::fmi2Component,
             fmu_state: *mut $crate::fmi_sys::fmi2::fmi2FMUstate,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::states::get_fmu_state::<$model>(c, fmu_state)
+            $crate::states::get_fmu_state::<$model>(c, $crate::Function::GetFMUstate, fmu_state)
         }
         const _: $crate::fmi_sys::fmi2::fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
 
@@ -262,7 +264,7 @@ macro_rules! export_fmi2 {
             c: $crate::fmi_sys::fmi2::fmi2Component,
             fmu_state: $crate::fmi_sys::fmi2::fmi2FMUstate,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::states::set_fmu_state::<$model>(c, fmu_state)
+            $crate::states::set_fmu_state::<$model>(c, $crate::Function::SetFMUstate, fmu_state)
         }
         const _: $crate::fmi_sys::fmi2::fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
 
@@ -273,7 +275,7 @@ macro_rules! export_fmi2 {
             c: $crate::fmi_sys::fmi2::fmi2Component,
             fmu_state: *mut $crate::fmi_sys::fmi2::fmi2FMUstate,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::states::free_fmu_state::<$model>(c, fmu_state)
+            $crate::states::free_fmu_state::<$model>(c, $crate::Function::FreeFMUstate, fmu_state)
         }
         const _: $crate::fmi_sys::fmi2::fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
 
@@ -285,7 +287,12 @@ macro_rules! export_fmi2 {
             fmu_state: $crate::fmi_sys::fmi2::fmi2FMUstate,
             size: *mut usize,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::states::serialized_fmu_state_size::<$model>(c, fmu_state, size)
+            $crate::states::serialized_fmu_state_size::<$model>(
+                c,
+                $crate::Function::SerializedFMUstateSize,
+                fmu_state,
+                size,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2SerializedFMUstateSizeTYPE =
             Some(fmi2SerializedFMUstateSize);
@@ -299,7 +306,13 @@ macro_rules! export_fmi2 {
             serialized_state: *mut $crate::fmi_sys::fmi2::fmi2Byte,
             size: usize,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::states::serialize_fmu_state::<$model>(c, fmu_state, serialized_state, size)
+            $crate::states::serialize_fmu_state::<$model>(
+                c,
+                $crate::Function::SerializeFMUstate,
+                fmu_state,
+                serialized_state,
+                size,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
 
@@ -312,7 +325,13 @@ macro_rules! export_fmi2 {
             size: usize,
             fmu_state: *mut $crate::fmi_sys::fmi2::fmi2FMUstate,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::states::deserialize_fmu_state::<$model>(c, serialized_state, size, fmu_state)
+            $crate::states::deserialize_fmu_state::<$model>(
+                c,
+                $crate::Function::DeSerializeFMUstate,
+                serialized_state,
+                size,
+                fmu_state,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
 
@@ -481,5 +500,6 @@ macro_rules! export_fmi2 {
         const _: $crate::fmi_sys::fmi2::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
 
         $crate::export_fmi2_model_exchange!($model);
+        $crate::export_fmi3!($model);
     };
 }

@@ -32,13 +32,44 @@ use crate::model::Model;
 use crate::outcome::{refuse, Failure, Outcome};
 use crate::phase::{Function, Interface, Phase};
 
+/// One call of an exported function as the guard sees it: the row of the phase table that
+/// applies ([`Function`]) and the C name to log it under. An FMI 2.0 function is its own
+/// row; an FMI 3.0 function names the row of its FMI 2.0 counterpart (fmi3GetFloat64 is
+/// fmi2GetReal's), so both versions share the one table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Call {
+    /// The row of the phase table.
+    pub function: Function,
+    /// The C name, as logged.
+    pub name: &'static str,
+}
+
+impl Call {
+    /// The FMI 3.0 function `name`, allowed where `function` is.
+    pub const fn fmi3(function: Function, name: &'static str) -> Call {
+        Call { function, name }
+    }
+}
+
+impl From<Function> for Call {
+    fn from(function: Function) -> Call {
+        Call {
+            function,
+            name: function.name(),
+        }
+    }
+}
+
 /// Runs `body` on `M`'s instance behind `c` if `func` is allowed in its current state.
 pub unsafe fn guard<M: Model>(
     c: fmi2Component,
-    func: Function,
+    func: impl Into<Call>,
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    let name = func.name();
+    let Call {
+        function: func,
+        name,
+    } = func.into();
     let inst = match Instance::<M>::from_component(c) {
         Ok(inst) => inst,
         Err(why) => {
@@ -133,22 +164,33 @@ pub unsafe fn set_debug_logging<M: Model>(
     categories: *const fmi2String,
 ) -> fmi2Status {
     guard::<M>(c, Function::SetDebugLogging, |inst| {
-        let ptrs = slice(categories, n_categories, "categories[]")?;
-        let mut names = Vec::with_capacity(ptrs.len());
-        for &p in ptrs {
-            if p.is_null() {
-                return refuse("a category name is NULL");
-            }
-            match CStr::from_ptr(p).to_str() {
-                Ok(s) => names.push(s),
-                Err(_) => return refuse("a category name is not UTF-8"),
-            }
-        }
-        inst.ctx
-            .logger
-            .set_debug_logging(logging_on != 0, &names)
-            .or_else(refuse)
+        debug_logging(inst, logging_on != 0, n_categories, categories)
     })
+}
+
+/// The body of fmi2SetDebugLogging and fmi3SetDebugLogging: the category names read, then
+/// handed to the logger (an unknown one refused, nothing changed).
+pub(crate) unsafe fn debug_logging<M: Model>(
+    inst: &mut Instance<M>,
+    on: bool,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> Outcome {
+    let ptrs = slice(categories, n_categories, "categories[]")?;
+    let mut names = Vec::with_capacity(ptrs.len());
+    for &p in ptrs {
+        if p.is_null() {
+            return refuse("a category name is NULL");
+        }
+        match CStr::from_ptr(p).to_str() {
+            Ok(s) => names.push(s),
+            Err(_) => return refuse("a category name is not UTF-8"),
+        }
+    }
+    inst.ctx
+        .logger
+        .set_debug_logging(on, &names)
+        .or_else(refuse)
 }
 
 /// fmi2Instantiate: the instance, or null after logging why not (through the master's logger
@@ -248,17 +290,22 @@ unsafe fn make<M: Model>(
 /// free them after this call). A null component is ignored (FMI 2.0 §2.1.5); any other that
 /// is no live instance (a second free) is refused with a message, and nothing is freed.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    release::<M>(c, "fmi2FreeInstance")
+}
+
+/// fmi2FreeInstance and fmi3FreeInstance (`name`, as logged).
+pub(crate) unsafe fn release<M: Model>(c: fmi2Component, name: &str) {
     if c.is_null() {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
         match Instance::<M>::from_component(c) {
-            Ok(inst) => inst.log(Category::Calls, "fmi2FreeInstance"),
-            Err(why) => return Instance::<M>::log_stray("fmi2FreeInstance", c, why),
+            Ok(inst) => inst.log(Category::Calls, name),
+            Err(why) => return Instance::<M>::log_stray(name, c, why),
         }
         if let Err(why) = Instance::<M>::free(c) {
             // Freed by another thread between the two lines: the master's race, no harm done.
-            Instance::<M>::log_stray("fmi2FreeInstance", c, why);
+            Instance::<M>::log_stray(name, c, why);
         }
     }));
 }

@@ -1,5 +1,5 @@
-//! The generic FMI 2.0 glue of the project's FMUs: Co-Simulation, and Model Exchange for a
-//! model that opts in (its description declares `<ModelExchange>`, its [`Model`] supplies the
+//! The generic FMI glue of the project's FMUs, FMI 2.0 and FMI 3.0: Co-Simulation, and (FMI
+//! 2.0) Model Exchange for a model that opts in (its description declares `<ModelExchange>`, its [`Model`] supplies the
 //! continuous states, derivatives, event indicators and discrete updates).
 //!
 //! An FMU crate implements [`Model`] (its generated [`Description`], a [field table](table)
@@ -28,13 +28,17 @@
 //!   (a state freed through any instance of the FMU; fmi2FreeInstance frees those left);
 //! - [`exchange`]: the Model Exchange functions (modes, time, continuous states, derivatives,
 //!   event indicators, discrete updates), their sizes checked against the description;
-//! - [`logger`]: messages to the master, honouring the log categories, `%` escaped.
+//! - [`logger`]: messages to the master, honouring the log categories, `%` escaped;
+//! - [`fmi3`]: the same models as FMI 3.0 Co-Simulation FMUs ([`export_fmi3!`], emitted by
+//!   [`export_fmi2!`] beside the FMI 2.0 functions): the same instances, guard, phase table,
+//!   refusals, handles and state format, under FMI 3.0's names and calls.
 
 pub mod access;
 pub mod check;
 pub mod exchange;
 mod export;
 mod export_me;
+pub mod fmi3;
 pub mod functions;
 pub mod handles;
 pub mod instance;

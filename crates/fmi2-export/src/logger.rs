@@ -1,7 +1,9 @@
-//! Messages to the master's logger callback.
+//! Messages to the master's logger callback: FMI 2.0's `fmi2CallbackLogger` or FMI 3.0's
+//! `fmi3LogMessageCallback`, whichever the instance was made with.
 //!
-//! Messages are formatted in Rust and handed over as the callback's format string with every
-//! `%` doubled, because C masters pass that string through printf. Errors and fatal errors are
+//! Messages are formatted in Rust. FMI 2.0's callback takes a printf format string, so the
+//! message is handed over with every `%` doubled, because C masters pass it through printf;
+//! FMI 3.0's takes the message itself. Errors and fatal errors are
 //! always logged; other categories only when enabled by `loggingOn` at instantiation or by
 //! `fmi2SetDebugLogging`.
 
@@ -11,6 +13,7 @@ use fmi_sys::fmi2::{
     fmi2CallbackFunctions, fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status,
     fmi2Status_fmi2Error, fmi2Status_fmi2Fatal, fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
 };
+use fmi_sys::fmi3::{fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3Status};
 
 /// The categories messages are logged under. Every FMU's description declares them (and
 /// `logAll`) as its LogCategories, under these names.
@@ -58,11 +61,19 @@ impl Category {
     }
 }
 
+/// The master's callback, of the FMI version the instance was made with.
+#[derive(Debug)]
+enum Callback {
+    /// FMI 2.0: `(environment, instance name, status, category, printf format, …)`.
+    Fmi2(fmi2CallbackLogger, fmi2ComponentEnvironment),
+    /// FMI 3.0: `(environment, status, category, message)`.
+    Fmi3(fmi3LogMessageCallback, fmi3InstanceEnvironment),
+}
+
 /// The master's callback, the instance name, and which categories are enabled.
 #[derive(Debug)]
 pub struct Logger {
-    callback: fmi2CallbackLogger,
-    environment: fmi2ComponentEnvironment,
+    callback: Callback,
     instance_name: CString,
     enabled: [bool; 5],
     /// The description's LogCategories, the names fmi2SetDebugLogging accepts.
@@ -84,16 +95,32 @@ impl Logger {
         logging_on: bool,
         categories: &'static [&'static str],
     ) -> Logger {
-        let (callback, environment) = match functions.as_ref() {
-            Some(f) => (f.logger, f.componentEnvironment),
-            None => (None, std::ptr::null_mut()),
+        let callback = match functions.as_ref() {
+            Some(f) => Callback::Fmi2(f.logger, f.componentEnvironment),
+            None => Callback::Fmi2(None, std::ptr::null_mut()),
         };
         Logger {
             callback,
-            environment,
             instance_name,
             // loggingOn switches the debug categories; status warnings are on until the
             // master turns them off with fmi2SetDebugLogging (errors always reach it).
+            enabled: [logging_on, logging_on, true, true, true],
+            categories,
+        }
+    }
+
+    /// A logger calling FMI 3.0's `log_message` (None: the master logs nothing) with
+    /// `environment`; `categories` are the FMI 3.0 description's LogCategories.
+    pub fn new_fmi3(
+        log_message: fmi3LogMessageCallback,
+        environment: fmi3InstanceEnvironment,
+        instance_name: CString,
+        logging_on: bool,
+        categories: &'static [&'static str],
+    ) -> Logger {
+        Logger {
+            callback: Callback::Fmi3(log_message, environment),
+            instance_name,
             enabled: [logging_on, logging_on, true, true, true],
             categories,
         }
@@ -133,24 +160,40 @@ impl Logger {
     /// Logs `message` under `category` if that category is enabled (errors always are,
     /// warnings unless the master switched them off).
     pub fn log(&self, category: Category, message: &str) {
-        let Some(callback) = self.callback else {
-            return;
-        };
         if !self.is_enabled(category) {
             return;
         }
-        let format = printf_safe(message);
         let cat = CString::new(category.name()).expect("category names have no NUL");
-        // SAFETY: the callback is the master's, called with valid NUL-terminated strings that
-        // outlive the call; the format string has no conversion, so no variadic arguments.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                category.status(),
-                cat.as_ptr(),
-                format.as_ptr(),
-            )
+        match self.callback {
+            Callback::Fmi2(Some(callback), environment) => {
+                let format = printf_safe(message);
+                // SAFETY: the callback is the master's, called with valid NUL-terminated
+                // strings that outlive the call; the format string has no conversion, so no
+                // variadic arguments.
+                unsafe {
+                    callback(
+                        environment,
+                        self.instance_name.as_ptr(),
+                        category.status(),
+                        cat.as_ptr(),
+                        format.as_ptr(),
+                    )
+                }
+            }
+            Callback::Fmi3(Some(callback), environment) => {
+                let text = CString::new(message.replace('\0', "")).expect("NUL bytes removed");
+                // SAFETY: as above; FMI 3.0's message is no format string. The status codes
+                // OK … Fatal have the same values in both versions.
+                unsafe {
+                    callback(
+                        environment,
+                        category.status() as fmi3Status,
+                        cat.as_ptr(),
+                        text.as_ptr(),
+                    )
+                }
+            }
+            Callback::Fmi2(None, _) | Callback::Fmi3(None, _) => {}
         }
     }
 }

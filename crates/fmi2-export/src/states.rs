@@ -1,4 +1,6 @@
-//! The FMU state functions (fmi2GetFMUstate … fmi2DeSerializeFMUstate) over [`crate::state`].
+//! The FMU state functions (fmi2GetFMUstate … fmi2DeSerializeFMUstate, and FMI 3.0's
+//! fmi3GetFMUState … fmi3DeserializeFMUState, the same functions under the [`Call`] naming
+//! them) over [`crate::state`].
 //!
 //! A state argument is looked up in the table of live states before anything is read
 //! (`StateBox::with`); an `fmi2FMUstate*` argument is first checked not to be a state
@@ -9,11 +11,10 @@ use std::ptr::null_mut;
 
 use fmi_sys::fmi2::*;
 
-use crate::functions::{guard, out, slice, slice_mut};
+use crate::functions::{guard, out, slice, slice_mut, Call};
 use crate::instance::Instance;
 use crate::model::Model;
 use crate::outcome::{refuse, Outcome};
-use crate::phase::Function;
 use crate::state::{self, Snapshot, StateBox};
 
 /// The master's `fmi2FMUstate` at `p`, refusing null and a `p` that is one of the FMU's state
@@ -52,9 +53,10 @@ fn store<M: Model>(
 /// fmi2GetFMUstate.
 pub unsafe fn get_fmu_state<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     fmu_state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, Function::GetFMUstate, |inst| {
+    guard::<M>(c, func, |inst| {
         let slot = state_slot::<M>(fmu_state)?;
         let snapshot = inst.capture()?;
         store(inst, slot, snapshot)
@@ -62,8 +64,12 @@ pub unsafe fn get_fmu_state<M: Model>(
 }
 
 /// fmi2SetFMUstate.
-pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, fmu_state: fmi2FMUstate) -> fmi2Status {
-    guard::<M>(c, Function::SetFMUstate, |inst| {
+pub unsafe fn set_fmu_state<M: Model>(
+    c: fmi2Component,
+    func: impl Into<Call>,
+    fmu_state: fmi2FMUstate,
+) -> fmi2Status {
+    guard::<M>(c, func, |inst| {
         let snapshot = StateBox::<M>::with(fmu_state, |b| b.snapshot.clone())?;
         inst.restore(&snapshot)
     })
@@ -73,9 +79,10 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, fmu_state: fmi2FMUstate)
 /// freed is refused (a double free is the master's error, and nothing is freed twice).
 pub unsafe fn free_fmu_state<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     fmu_state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, Function::FreeFMUstate, |_| {
+    guard::<M>(c, func, |_| {
         let slot = state_slot::<M>(fmu_state)?;
         if slot.is_null() {
             return Ok(());
@@ -89,10 +96,11 @@ pub unsafe fn free_fmu_state<M: Model>(
 /// fmi2SerializedFMUstateSize.
 pub unsafe fn serialized_fmu_state_size<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     fmu_state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard::<M>(c, Function::SerializedFMUstateSize, |_| {
+    guard::<M>(c, func, |_| {
         let size = out(size, "size")?;
         *size = StateBox::<M>::with(fmu_state, |b| state::serialize::<M>(&b.snapshot))?.len();
         Ok(())
@@ -102,11 +110,12 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 /// fmi2SerializeFMUstate.
 pub unsafe fn serialize_fmu_state<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     fmu_state: fmi2FMUstate,
     serialized_state: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guard::<M>(c, Function::SerializeFMUstate, |_| {
+    guard::<M>(c, func, |_| {
         let bytes = StateBox::<M>::with(fmu_state, |b| state::serialize::<M>(&b.snapshot))?;
         if size < bytes.len() {
             return refuse(format!(
@@ -123,11 +132,12 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 /// fmi2DeSerializeFMUstate.
 pub unsafe fn deserialize_fmu_state<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     serialized_state: *const fmi2Byte,
     size: usize,
     fmu_state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(c, Function::DeSerializeFMUstate, |inst| {
+    guard::<M>(c, func, |inst| {
         let bytes = slice(serialized_state.cast::<u8>(), size, "serializedState")?;
         let slot = state_slot::<M>(fmu_state)?;
         let snapshot = state::deserialize::<M>(bytes)?;
