@@ -1,7 +1,11 @@
 //! `cargo fmu build` as a library function: builds every FMU package of the workspace (each
 //! member that declares `[package.metadata.fmu]`, found by `fmu_discovery`) in release and
 //! packs each one's `<modelIdentifier>.fmu` (its `modelDescription.xml` verbatim, the cdylib as
-//! `binaries/linux64/<modelIdentifier>.so`, `documentation/index.html`), reproducibly.
+//! `binaries/linux64/<modelIdentifier>.so`, `documentation/index.html`), reproducibly, and its
+//! FMI 3.0 archive `fmi3/<modelIdentifier>.fmu` beside it: the FMI 3.0 description generated
+//! from the same `modelDescription.xml` (`fmi2_description::fmi3`), the same library (which
+//! exports the fmi3 functions too) as `binaries/x86_64-linux/<modelIdentifier>.so`, the
+//! documentation.
 
 use crate::{docs, pack};
 use fmi2_description::ModelDescription;
@@ -34,6 +38,10 @@ pub struct Packed {
     pub path: PathBuf,
     /// Its description, as packed.
     pub description: ModelDescription,
+    /// The FMI 3.0 archive of the same FMU.
+    pub fmi3_path: PathBuf,
+    /// Its FMI 3.0 description, as packed.
+    pub fmi3_description: ModelDescription,
 }
 
 /// The workspace root: the parent of this crate's manifest directory.
@@ -99,11 +107,22 @@ const REQUIRED_SYMBOLS: [&str; 6] = [
     "fmi2FreeInstance",
 ];
 
+/// FMI 3.0 functions every Co-Simulation FMU must export.
+const REQUIRED_SYMBOLS_FMI3: [&str; 6] = [
+    "fmi3GetVersion",
+    "fmi3InstantiateCoSimulation",
+    "fmi3EnterInitializationMode",
+    "fmi3DoStep",
+    "fmi3GetFloat64",
+    "fmi3FreeInstance",
+];
+
 /// The required FMI symbols whose names do not occur in the library (a cheap check that needs no
 /// ELF parser: an exported symbol's name is in the dynamic string table).
 fn missing_symbols(lib: &[u8]) -> Vec<&'static str> {
     REQUIRED_SYMBOLS
         .iter()
+        .chain(&REQUIRED_SYMBOLS_FMI3)
         .copied()
         .filter(|s| {
             let mut needle = s.as_bytes().to_vec();
@@ -121,6 +140,35 @@ fn fmu_entries(
     lib: Vec<u8>,
     overview: Option<&str>,
 ) -> Vec<pack::Entry> {
+    fmu_entries_for("linux64", md_bytes, md, id, lib, overview)
+}
+
+/// The FMI 3.0 archive's entries: its platform directory is FMI 3.0's platform tuple, and its
+/// documentation speaks of FMI 3.0 (the page's fmpy snippet is the same call for both).
+fn fmu3_entries(
+    md_bytes: &[u8],
+    md: &ModelDescription,
+    id: &str,
+    lib: Vec<u8>,
+    overview: Option<&str>,
+) -> Vec<pack::Entry> {
+    let mut entries = fmu_entries_for("x86_64-linux", md_bytes, md, id, lib, overview);
+    let page = String::from_utf8_lossy(&entries[2].data)
+        .replace("FMI 2.0", "FMI 3.0")
+        .replace("fmpy.fmi2.FMU2Slave", "fmpy.fmi3.FMU3Slave");
+    entries[2].data = page.into_bytes();
+    entries
+}
+
+/// The entries with the library under `binaries/<platform>/`.
+fn fmu_entries_for(
+    platform: &str,
+    md_bytes: &[u8],
+    md: &ModelDescription,
+    id: &str,
+    lib: Vec<u8>,
+    overview: Option<&str>,
+) -> Vec<pack::Entry> {
     vec![
         pack::Entry {
             name: "modelDescription.xml".into(),
@@ -128,7 +176,7 @@ fn fmu_entries(
             mode: 0o644,
         },
         pack::Entry {
-            name: format!("binaries/linux64/{id}.so"),
+            name: format!("binaries/{platform}/{id}.so"),
             data: lib,
             mode: 0o755,
         },
@@ -206,20 +254,21 @@ fn pack_one(
             })?)
         }
     };
+    let xml = std::str::from_utf8(&md_bytes).map_err(|e| format!("{}: {e}", fmu.package))?;
+    let md3_text = fmi2_description::fmi3_model_description(xml)
+        .map_err(|e| format!("{}: the FMI 3.0 description: {e}", fmu.package))?;
+    let md3 = ModelDescription::parse(&md3_text).map_err(|e| format!("{}: {e}", fmu.package))?;
+    let entries3 = fmu3_entries(
+        md3_text.as_bytes(),
+        &md3,
+        &id,
+        lib.clone(),
+        overview.as_deref(),
+    );
     let bytes = pack::pack(&fmu_entries(&md_bytes, &md, &id, lib, overview.as_deref()))
         .map_err(|e| format!("cannot write the archive: {e}"))?;
     let out = out.map_or_else(|| out_dir.join(format!("{id}.fmu")), Path::to_path_buf);
-    if let Some(dir) = out.parent() {
-        if !dir.as_os_str().is_empty() {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-        }
-    }
-    // Write beside the target and rename, so a reader never sees half an archive.
-    let tmp = out.with_extension("fmu.part");
-    std::fs::write(&tmp, &bytes).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
-    std::fs::rename(&tmp, &out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
-    let path = std::fs::canonicalize(&out).unwrap_or(out);
+    let path = write_archive(&out, &bytes)?;
     println!(
         "FMU written: {} ({} bytes, {} variables, GUID {})",
         path.display(),
@@ -227,10 +276,41 @@ fn pack_one(
         md.variables.len(),
         md.guid
     );
+    // The FMI 3.0 archive under the same file name, in fmi3/ beside the FMI 2.0 one.
+    let bytes3 = pack::pack(&entries3).map_err(|e| format!("cannot write the archive: {e}"))?;
+    let dir = path.parent().unwrap_or(out_dir);
+    let fmi3_path = write_archive(
+        &dir.join("fmi3").join(path.file_name().unwrap_or_default()),
+        &bytes3,
+    )?;
+    println!(
+        "FMU written: {} (FMI 3.0, {} bytes, {} variables, instantiationToken {})",
+        fmi3_path.display(),
+        bytes3.len(),
+        md3.variables.len(),
+        md3.guid
+    );
     Ok(Packed {
         path,
         description: md,
+        fmi3_path,
+        fmi3_description: md3,
     })
+}
+
+/// Writes `bytes` to `out` (its directory made), through a file beside it renamed into place
+/// so that a reader never sees half an archive; the written path, canonical.
+fn write_archive(out: &Path, bytes: &[u8]) -> Result<PathBuf, String> {
+    if let Some(dir) = out.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        }
+    }
+    let tmp = out.with_extension("fmu.part");
+    std::fs::write(&tmp, bytes).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    Ok(std::fs::canonicalize(out).unwrap_or_else(|_| out.to_path_buf()))
 }
 
 /// Builds (unless `no_cargo`) and packs every FMU package; the plant comes first.
@@ -264,7 +344,7 @@ mod tests {
     #[test]
     fn finds_missing_symbols_by_name() {
         let mut lib = b"\x7fELF junk".to_vec();
-        for s in REQUIRED_SYMBOLS {
+        for s in REQUIRED_SYMBOLS.iter().chain(&REQUIRED_SYMBOLS_FMI3) {
             lib.extend_from_slice(s.as_bytes());
             lib.push(0);
         }
@@ -312,6 +392,28 @@ mod tests {
         ids.dedup();
         assert_eq!(ids.len(), n, "two FMUs share a model identifier");
         assert!(fmus[0].is_root, "the plant (the root package) comes first");
+    }
+
+    #[test]
+    fn the_fmi3_archive_has_the_platform_tuple_and_the_generated_description() {
+        let root = workspace_root();
+        let xml = std::fs::read_to_string(root.join("modelDescription.xml")).unwrap();
+        let md3_text = fmi2_description::fmi3_model_description(&xml).unwrap();
+        let md3 = ModelDescription::parse(&md3_text).unwrap();
+        let id = "FlexibleLinkPiezo";
+        let entries = fmu3_entries(md3_text.as_bytes(), &md3, id, vec![1, 2], None);
+        let names: Vec<&str> = entries.iter().map(|e| e.name.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "modelDescription.xml",
+                "binaries/x86_64-linux/FlexibleLinkPiezo.so",
+                "documentation/index.html"
+            ]
+        );
+        assert_eq!(entries[0].data, md3_text.as_bytes());
+        let page = String::from_utf8(entries[2].data.clone()).unwrap();
+        assert!(page.contains("FMI 3.0 Co-Simulation FMU") && !page.contains("FMI 2.0"));
     }
 
     #[test]

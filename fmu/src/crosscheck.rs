@@ -2,7 +2,7 @@
 //! publish beside each FMU, written by `cargo fmu build` from the project's own run:
 //!
 //! ```text
-//! <dir of the .fmu>/crosscheck/fmus/2.0/cs/linux64/cargo-fmu/<version>/<model>/
+//! <dir of the .fmu>/crosscheck/fmus/<2.0|3.0>/cs/linux64/cargo-fmu/<version>/<model>/
 //!     <model>.fmu          a copy of the packed FMU
 //!     <model>_in.csv       the input signals, sampled at every communication point
 //!     <model>_ref.csv      the outputs the packed FMU computes from those inputs
@@ -13,7 +13,9 @@
 //! The reference is computed by the packed FMU itself: the `.fmu` just written is opened by the
 //! tool's importer ([`crate::importer`], over the `fmi` crate), which loads its
 //! `binaries/linux64/<model>.so` and calls the exported FMI 2.0 functions as any importer does;
-//! the model library this tool links for other purposes is not called.
+//! the model library this tool links for other purposes is not called. The FMI 3.0 archive's
+//! reference is computed the same way through its fmi3 functions ([`crate::fmi3_run`]), on
+//! the same inputs, and its files go under `fmus/3.0/` beside the FMI 2.0 ones.
 //!
 //! The scenario is the 90° cycloidal move of the motor followed, during the free vibration, by a
 //! smooth voltage pulse on the actuator. Both inputs are continuous (no jump on a communication
@@ -28,7 +30,82 @@ use std::path::{Path, PathBuf};
 
 /// Tool name and the directory levels of the cross-check repository layout.
 const TOOL_NAME: &str = "cargo-fmu";
-const FMI_VERSION: &str = "2.0";
+
+/// Which of the FMU's two archives the files are for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    /// The FMI 2.0 archive, run through fmi2-importer.
+    Fmi2,
+    /// The FMI 3.0 archive, run through [`crate::fmi3_run`].
+    Fmi3,
+}
+
+impl Version {
+    /// The directory level and the version as the ReadMe names it.
+    fn name(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "2.0",
+            Version::Fmi3 => "3.0",
+        }
+    }
+
+    /// The archive's platform directory.
+    fn binaries(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "linux64",
+            Version::Fmi3 => "x86_64-linux",
+        }
+    }
+
+    /// The calls of the reference run, for the ReadMe.
+    fn calls(self) -> &'static str {
+        match self {
+            Version::Fmi2 => {
+                "the FMI 2.0 functions (fmi2Instantiate, fmi2SetupExperiment, \
+                 fmi2EnterInitializationMode, fmi2ExitInitializationMode, then for each \
+                 communication point t_k: fmi2SetReal of the two inputs' samples at t_k, \
+                 fmi2DoStep(t_k, 1 ms), fmi2GetReal of the outputs)"
+            }
+            Version::Fmi3 => {
+                "the FMI 3.0 functions (fmi3InstantiateCoSimulation with eventModeUsed = \
+                 false, fmi3EnterInitializationMode, fmi3ExitInitializationMode, then for each \
+                 communication point t_k: fmi3SetFloat64 of the two inputs' samples at t_k, \
+                 fmi3DoStep(t_k, 1 ms), fmi3GetFloat64 of the outputs)"
+            }
+        }
+    }
+}
+
+/// What the reference run needs of an instance, in either version.
+trait Sim {
+    fn set_real(&mut self, vr: u32, x: f64) -> Result<(), String>;
+    fn get_real(&mut self, vr: u32) -> Result<f64, String>;
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
+}
+
+impl Sim for Instance<'_> {
+    fn set_real(&mut self, vr: u32, x: f64) -> Result<(), String> {
+        Instance::set_real(self, vr, x)
+    }
+    fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+        Instance::get_real(self, vr)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        Instance::do_step(self, t, h)
+    }
+}
+
+impl Sim for crate::fmi3_run::Instance {
+    fn set_real(&mut self, vr: u32, x: f64) -> Result<(), String> {
+        crate::fmi3_run::Instance::set_real(self, vr, x)
+    }
+    fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+        crate::fmi3_run::Instance::get_real(self, vr)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        crate::fmi3_run::Instance::do_step(self, t, h)
+    }
+}
 const FMI_TYPE: &str = "cs";
 const PLATFORM: &str = "linux64";
 
@@ -111,19 +188,49 @@ fn csv(names: &[&str], rows: &[Vec<f64>]) -> String {
 /// set at its communication point and held over the step that starts there.
 fn reference_run(
     fmu: &Path,
+    version: Version,
     outputs: &[&str],
     inputs: &[Vec<f64>],
 ) -> Result<Vec<Vec<f64>>, String> {
-    let fmu = Fmu::open(fmu)?;
-    let mut inst = fmu.start("crosscheck_reference", &[], STOP_TIME)?;
-    let in_vr = [fmu.vr(MOTOR_ACCELERATION)?, fmu.vr(ACTUATOR_VOLTAGE)?];
-    let out_vr = outputs
-        .iter()
-        .map(|n| fmu.vr(n))
-        .collect::<Result<Vec<_>, _>>()?;
-    let record = |inst: &mut Instance, t: f64| -> Result<Vec<f64>, String> {
+    let names = [MOTOR_ACCELERATION, ACTUATOR_VOLTAGE];
+    match version {
+        Version::Fmi2 => {
+            let fmu = Fmu::open(fmu)?;
+            let mut inst = fmu.start("crosscheck_reference", &[], STOP_TIME)?;
+            let vr = |n: &&str| fmu.vr(n);
+            let in_vr = names.iter().map(vr).collect::<Result<Vec<_>, _>>()?;
+            let out_vr = outputs.iter().map(vr).collect::<Result<Vec<_>, _>>()?;
+            let rows = drive(&mut inst, &in_vr, &out_vr, inputs)?;
+            inst.terminate()?;
+            Ok(rows)
+        }
+        Version::Fmi3 => {
+            let mut inst = crate::fmi3_run::Instance::start(fmu, START_TIME, STOP_TIME)?;
+            let in_vr = names
+                .iter()
+                .map(|n| inst.vr(n))
+                .collect::<Result<Vec<_>, _>>()?;
+            let out_vr = outputs
+                .iter()
+                .map(|n| inst.vr(n))
+                .collect::<Result<Vec<_>, _>>()?;
+            let rows = drive(&mut inst, &in_vr, &out_vr, inputs)?;
+            inst.terminate()?;
+            Ok(rows)
+        }
+    }
+}
+
+/// The scenario's loop, the same calls in either version.
+fn drive(
+    inst: &mut impl Sim,
+    in_vr: &[u32],
+    out_vr: &[u32],
+    inputs: &[Vec<f64>],
+) -> Result<Vec<Vec<f64>>, String> {
+    let record = |inst: &mut dyn Sim, t: f64| -> Result<Vec<f64>, String> {
         let mut row = vec![t];
-        for &vr in &out_vr {
+        for &vr in out_vr {
             let v = inst.get_real(vr)?;
             if !v.is_finite() {
                 return Err(format!(
@@ -141,14 +248,13 @@ fn reference_run(
         inst.set_real(in_vr[1], row[2])?;
         if k == 0 {
             // Outputs that depend on the inputs directly (actuator_moment) see the first sample.
-            rows.push(record(&mut inst, t)?);
+            rows.push(record(inst, t)?);
         }
         if let Some(next) = inputs.get(k + 1) {
             inst.do_step(t, next[0] - t)?;
-            rows.push(record(&mut inst, next[0])?);
+            rows.push(record(inst, next[0])?);
         }
     }
-    inst.terminate()?;
     Ok(rows)
 }
 
@@ -160,14 +266,17 @@ fn opt_file() -> String {
     )
 }
 
-fn readme(md: &ModelDescription, outputs: &[&str], peaks: &[f64]) -> String {
+fn readme(md: &ModelDescription, fmi: Version, outputs: &[&str], peaks: &[f64]) -> String {
     let model = &md.model_name;
+    let fmi_version = fmi.name();
+    let binaries = fmi.binaries();
+    let calls = fmi.calls();
     let version = md.version.as_deref().unwrap_or("?");
     let mut r = String::new();
     let _ = writeln!(
         r,
         "# {model}.fmu: cross-check reference\n\n\
-         FMI {FMI_VERSION} Co-Simulation FMU (platform {PLATFORM}), model version {version}, \
+         FMI {fmi_version} Co-Simulation FMU (platform {PLATFORM}), model version {version}, \
          GUID `{}`, exported by `cargo fmu build` ({TOOL_NAME} {}) of the FlexibleLinkPiezo \
          repository. It models a flexible aluminium link on a servo motor with a piezoelectric \
          actuator near the root and a strain gauge, by finite elements.\n",
@@ -194,11 +303,8 @@ fn readme(md: &ModelDescription, outputs: &[&str], peaks: &[f64]) -> String {
         r,
         "## How the reference was computed\n\n\
          `{model}_ref.csv` holds the outputs of this very FMU: `cargo fmu build` unpacks the \
-         `.fmu` it has just written, loads `binaries/{PLATFORM}/{model}.so` and drives it \
-         through the FMI 2.0 functions (fmi2Instantiate, fmi2SetupExperiment, \
-         fmi2EnterInitializationMode, fmi2ExitInitializationMode, then for each communication \
-         point t_k: fmi2SetReal of the two inputs' samples at t_k, fmi2DoStep(t_k, 1 ms), \
-         fmi2GetReal of the outputs). Each input is therefore held at its sample over the \
+         `.fmu` it has just written, loads `binaries/{binaries}/{model}.so` and drives it \
+         through {calls}. Each input is therefore held at its sample over the \
          step that starts there; no input derivatives are set. The first row is the state after \
          initialisation with the first input samples set.\n\n\
          The FMU integrates its modal equations exactly for an input held over a step, so the \
@@ -225,13 +331,20 @@ fn readme(md: &ModelDescription, outputs: &[&str], peaks: &[f64]) -> String {
             .unwrap_or_default();
         let _ = writeln!(r, "| `{n}` | {} |", format!("{p:.6e} {unit}").trim_end());
     }
-    let _ = writeln!(
-        r,
-        "\nAn importer that instead interpolates the inputs linearly within each step (through \
-         fmi2SetRealInputDerivatives; `{model}` supports it) solves a slightly different problem \
-         and differs by more than that tolerance; so does one that sets each sample one step \
-         late. Neither is a fault of the FMU.\n"
-    );
+    let interpolation = match fmi {
+        Version::Fmi2 => format!(
+            "An importer that instead interpolates the inputs linearly within each step \
+             (through fmi2SetRealInputDerivatives; `{model}` supports it) solves a slightly \
+             different problem and differs by more than that tolerance; so does one that sets \
+             each sample one step late. Neither is a fault of the FMU."
+        ),
+        Version::Fmi3 => "An importer that sets each sample one step late solves a different \
+             problem and differs by more than that tolerance; that is no fault of the FMU. The \
+             FMI 2.0 archive's reference, computed by the same binary through its fmi2 \
+             functions, has the same numbers bit for bit."
+            .to_string(),
+    };
+    let _ = writeln!(r, "\n{interpolation}\n");
     let _ = writeln!(
         r,
         "## Files\n\n\
@@ -245,10 +358,15 @@ fn readme(md: &ModelDescription, outputs: &[&str], peaks: &[f64]) -> String {
     r
 }
 
-/// Writes the cross-check files for the packed `fmu` (described by `md`) into
-/// `<dir of fmu>/crosscheck/fmus/2.0/cs/linux64/cargo-fmu/<version>/<model>/` and returns that
-/// directory.
-pub fn write(fmu: &Path, md: &ModelDescription) -> Result<PathBuf, String> {
+/// Writes the cross-check files of the archive `fmu` of `version` (described by `md`) into
+/// `<dir>/crosscheck/fmus/<version>/cs/linux64/cargo-fmu/<tool version>/<model>/`; the
+/// reference rows, for comparison.
+pub fn write_version(
+    fmu: &Path,
+    md: &ModelDescription,
+    version: Version,
+    dir: &Path,
+) -> Result<(PathBuf, Vec<Vec<f64>>), String> {
     let model = md.model_name.as_str();
     let inputs: Vec<&str> = md
         .variables
@@ -272,16 +390,14 @@ pub fn write(fmu: &Path, md: &ModelDescription) -> Result<PathBuf, String> {
         .into_iter()
         .map(|t| vec![t, motor_acceleration(t), actuator_voltage(t), 0.0])
         .collect();
-    let ref_rows = reference_run(fmu, &outputs, &input_rows)?;
+    let ref_rows = reference_run(fmu, version, &outputs, &input_rows)?;
     let peaks: Vec<f64> = (1..=outputs.len())
         .map(|j| ref_rows.iter().map(|r| r[j].abs()).fold(0.0, f64::max))
         .collect();
 
-    let base = fmu
-        .parent()
-        .unwrap_or(Path::new("."))
+    let base = dir
         .join("crosscheck/fmus")
-        .join(FMI_VERSION)
+        .join(version.name())
         .join(FMI_TYPE)
         .join(PLATFORM)
         .join(TOOL_NAME)
@@ -296,7 +412,10 @@ pub fn write(fmu: &Path, md: &ModelDescription) -> Result<PathBuf, String> {
         (format!("{model}_in.csv"), csv(&in_names, &input_rows)),
         (format!("{model}_ref.csv"), csv(&ref_names, &ref_rows)),
         (format!("{model}_ref.opt"), opt_file()),
-        ("ReadMe.md".to_string(), readme(md, &outputs, &peaks)),
+        (
+            "ReadMe.md".to_string(),
+            readme(md, version, &outputs, &peaks),
+        ),
     ];
     let fmu_bytes =
         std::fs::read(fmu).map_err(|e| format!("cannot read {}: {e}", fmu.display()))?;
@@ -322,7 +441,7 @@ pub fn write(fmu: &Path, md: &ModelDescription) -> Result<PathBuf, String> {
             .position(|n| *n == "strain")
             .map_or(f64::NAN, |j| peaks[j]),
     );
-    Ok(base)
+    Ok((base, ref_rows))
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@
 mod build;
 mod crosscheck;
 mod docs;
+mod fmi3_run;
 mod pack;
 mod ssp;
 mod studies;
@@ -17,7 +18,7 @@ use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-/// Build and pack the FlexibleLinkPiezo FMI 2.0 Co-Simulation FMUs.
+/// Build and pack the FlexibleLinkPiezo FMUs (FMI 2.0 and FMI 3.0).
 #[derive(Parser, Debug)]
 #[command(name = "cargo fmu", version, after_help = ENVIRONMENT)]
 struct Cli {
@@ -35,9 +36,12 @@ enum Commands {
     /// Runs `cargo build --release --lib` for every FMU crate and writes
     /// target/fmu/<modelIdentifier>.fmu: modelDescription.xml (verbatim),
     /// binaries/linux64/<modelIdentifier>.so and documentation/index.html. The archive is
-    /// reproducible: the same inputs give the same bytes. Beside the plant's FMU,
-    /// crosscheck/fmus/2.0/cs/linux64/cargo-fmu/<version>/FlexibleLinkPiezo/ gets the FMI
-    /// cross-check files: the .fmu, _in.csv, _ref.csv (from the packed FMU), _ref.opt.
+    /// reproducible: the same inputs give the same bytes. Each FMU's FMI 3.0 archive goes to
+    /// target/fmu/fmi3/<modelIdentifier>.fmu (the FMI 3.0 description generated from the same
+    /// modelDescription.xml, the same library under binaries/x86_64-linux/). Beside the
+    /// plant's FMU, crosscheck/fmus/2.0/cs/linux64/cargo-fmu/<version>/FlexibleLinkPiezo/ and
+    /// crosscheck/fmus/3.0/cs/linux64/… get the FMI cross-check files: the .fmu, _in.csv,
+    /// _ref.csv (from the packed FMU), _ref.opt; the two references must agree bit for bit.
     Build {
         /// Pack the libraries already in target/release without running cargo build.
         #[arg(long)]
@@ -91,11 +95,39 @@ enum Commands {
 fn build_command(options: &build::Options) -> Result<(), String> {
     let packed = build::build_fmus(options)?;
     let plant = packed.first().ok_or("no FMU was packed")?;
-    crosscheck::write(&plant.path, &plant.description)?;
+    let fmu_dir = plant.path.parent().ok_or("the FMU has no directory")?;
+    let (_, rows2) = crosscheck::write_version(
+        &plant.path,
+        &plant.description,
+        crosscheck::Version::Fmi2,
+        fmu_dir,
+    )?;
+    // The FMI 3.0 layout beside the FMI 2.0 one, its reference run through the fmi3 functions.
+    let (dir3, rows3) = crosscheck::write_version(
+        &plant.fmi3_path,
+        &plant.fmi3_description,
+        crosscheck::Version::Fmi3,
+        fmu_dir,
+    )?;
+    let same = rows2.len() == rows3.len()
+        && rows2.iter().zip(&rows3).all(|(a, b)| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+        });
+    if !same {
+        return Err(format!(
+            "the FMI 3.0 reference in {} differs from the FMI 2.0 one: the two archives share \
+             one binary and must agree bit for bit",
+            dir3.display()
+        ));
+    }
+    println!(
+        "FMI 3.0 reference equals the FMI 2.0 one bit for bit ({} rows x {} columns)",
+        rows3.len(),
+        rows3.first().map_or(0, Vec::len)
+    );
     // The SSP names its FMUs by their model identifiers, so it is written only when they are
     // packed under those names (not for `--out`).
     if options.out.is_none() {
-        let fmu_dir = plant.path.parent().ok_or("the FMU has no directory")?;
         ssp::write_all(&build::workspace_root(), fmu_dir)?;
     }
     Ok(())
