@@ -1,6 +1,7 @@
 """Every FMU's FMI 3.0 archive (target/fmu/fmi3/<modelIdentifier>.fmu, written by `cargo fmu
 build` beside the FMI 2.0 one) through fmpy: validate_fmu finds no problem, simulate_fmu runs it
-as Co-Simulation, and its outputs equal the FMI 2.0 archive's bit for bit on the same inputs.
+as Co-Simulation, and as Model Exchange where its description declares it, and its outputs
+equal the FMI 2.0 archive's bit for bit on the same inputs.
 
 The FMUs are found as test_every_fmu.py finds them (the workspace members declaring
 [package.metadata.fmu]); none is named here but the plant, whose array variable and FMU states
@@ -19,7 +20,7 @@ import fmpy
 import numpy as np
 import pytest
 from fmpy.fmi2 import FMU2Slave
-from fmpy.fmi3 import FMU3Slave
+from fmpy.fmi3 import FMU3Model, FMU3Slave
 from fmpy.util import read_csv
 from fmpy.validation import validate_fmu
 
@@ -171,3 +172,44 @@ def test_natural_frequency_is_one_array_variable_of_the_fmi2_elements(archives, 
     assert values[3] == values[2]
     # The first natural frequency of Table I's link, about 9.6 Hz, and increasing.
     assert 9.0 < values[3][0] < 10.5 and values[3] == sorted(values[3])
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmpy_runs_the_fmi3_archive_as_model_exchange_as_the_fmi2_one(archives, model, tmp_path):
+    fmi2, fmi3 = archives[model]
+    md2 = fmpy.read_model_description(str(fmi2))
+    md3 = fmpy.read_model_description(str(fmi3))
+    assert (md3.modelExchange is None) == (md2.modelExchange is None)
+    if md3.modelExchange is None:
+        # The binary refuses it too, not only fmpy's reading of the description.
+        messages = []
+        unzip = fmpy.extract(str(fmi3), unzipdir=str(tmp_path / "me"))
+        fmu = FMU3Model(guid=md3.guid, unzipDirectory=unzip, modelIdentifier=model,
+                        instanceName="me")
+        with pytest.raises(Exception):
+            fmu.instantiate(logMessage=lambda *args: messages.append(args[-1].decode()))
+        assert any("Co-Simulation only" in m for m in messages), messages
+        return
+    start, stop, step = experiment(md2)
+    stop = min(stop, start + 1.0)  # the plant's 20 states under CVode: one second is enough
+    t = np.round(np.arange(start, stop + step / 2, step), 12)
+    columns = inputs_table(md2, t)
+    table = write_table(tmp_path / "in.csv", columns)
+    outputs = [v.name for v in md2.modelVariables if v.causality == "output"]
+
+    def run(path):
+        return fmpy.simulate_fmu(
+            str(path), fmi_type="ModelExchange", solver="CVode", start_time=start,
+            stop_time=stop, output_interval=step,
+            input=read_csv(str(table)) if len(columns) > 1 else None, output=outputs,
+        )
+
+    r2, r3 = run(fmi2), run(fmi3)
+    assert len(r3) == len(r2) >= round((stop - start) / step) + 1
+    assert any(np.any(r3[n] != r3[n][0]) for n in outputs), f"{model}: no output moved"
+    # The same integrator on the same functions: the same numbers.
+    for name in ["time", *outputs]:
+        assert np.array_equal(r3[name], r2[name]), (
+            f"{model}: {name} differs between FMI 3.0 and FMI 2.0 Model Exchange by "
+            f"{np.max(np.abs(r3[name] - r2[name])):.3e}"
+        )

@@ -5,16 +5,19 @@
 //! array checked (NULL with elements, a size other than the description's) before the model
 //! sees anything, and every number the master hands in or the model hands out checked finite.
 //!
+//! Each takes the [`Call`] it runs as (its FMI 2.0 [`Function`], or an FMI 3.0 name over the
+//! same row of the phase table: [`crate::fmi3`] serves FMI 3.0's Model Exchange through these).
+//!
 //! Safety contract of every function: the FMI 2.0 standard's (see [`crate::functions`]).
 #![allow(clippy::missing_safety_doc)]
 
 use fmi_sys::fmi2::*;
 
-use crate::functions::{guard, out, slice, slice_mut};
+use crate::functions::{guard, out, slice, slice_mut, Call};
 use crate::logger::Category;
 use crate::model::Model;
 use crate::outcome::{refuse, Outcome};
-use crate::phase::{Function, Phase};
+use crate::phase::Phase;
 
 /// Refuses an array size other than the description's `expected` count of `what`.
 fn check_size(n: usize, expected: usize, name: &str, what: &str) -> Outcome {
@@ -35,8 +38,8 @@ fn check_finite(values: &[f64], what: &str) -> Outcome {
 }
 
 /// fmi2EnterEventMode.
-pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(c, Function::EnterEventMode, |inst| {
+pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component, func: impl Into<Call>) -> fmi2Status {
+    guard::<M>(c, func, |inst| {
         inst.set_phase(Phase::EventMode);
         Ok(())
     })
@@ -46,9 +49,10 @@ pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
 /// `event_info`.
 pub unsafe fn new_discrete_states<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     event_info: *mut fmi2EventInfo,
 ) -> fmi2Status {
-    guard::<M>(c, Function::NewDiscreteStates, |inst| {
+    guard::<M>(c, func, |inst| {
         let info = out(event_info, "fmi2eventInfo")?;
         let update = inst.model.update_discrete_states(&inst.ctx)?;
         let next = update.next_time_event;
@@ -75,8 +79,11 @@ pub unsafe fn new_discrete_states<M: Model>(
 }
 
 /// fmi2EnterContinuousTimeMode.
-pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(c, Function::EnterContinuousTimeMode, |inst| {
+pub unsafe fn enter_continuous_time_mode<M: Model>(
+    c: fmi2Component,
+    func: impl Into<Call>,
+) -> fmi2Status {
+    guard::<M>(c, func, |inst| {
         inst.set_phase(Phase::ContinuousTimeMode);
         Ok(())
     })
@@ -86,10 +93,11 @@ pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Stat
 /// to terminate here.
 pub unsafe fn completed_integrator_step<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     enter_event_mode: *mut fmi2Boolean,
     terminate_simulation: *mut fmi2Boolean,
 ) -> fmi2Status {
-    guard::<M>(c, Function::CompletedIntegratorStep, |inst| {
+    guard::<M>(c, func, |inst| {
         let enter = out(enter_event_mode, "enterEventMode")?;
         let terminate = out(terminate_simulation, "terminateSimulation")?;
         let event = inst.model.completed_integrator_step(&inst.ctx)?;
@@ -100,8 +108,12 @@ pub unsafe fn completed_integrator_step<M: Model>(
 }
 
 /// fmi2SetTime: any finite time (an integrator may try a step and go back).
-pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    guard::<M>(c, Function::SetTime, |inst| {
+pub unsafe fn set_time<M: Model>(
+    c: fmi2Component,
+    func: impl Into<Call>,
+    time: fmi2Real,
+) -> fmi2Status {
+    guard::<M>(c, func, |inst| {
         if !time.is_finite() {
             return refuse(format!("time = {time} is not finite"));
         }
@@ -113,10 +125,11 @@ pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status
 /// fmi2SetContinuousStates: all `nx` states, finite, or none.
 pub unsafe fn set_continuous_states<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     x: *const fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    guard::<M>(c, Function::SetContinuousStates, |inst| {
+    guard::<M>(c, func, |inst| {
         check_size(
             nx,
             M::DESCRIPTION.continuous_states,
@@ -133,7 +146,7 @@ pub unsafe fn set_continuous_states<M: Model>(
 /// (a value is never handed out as NaN with fmi2OK).
 unsafe fn get_vector<M: Model>(
     c: fmi2Component,
-    func: Function,
+    func: Call,
     values: *mut fmi2Real,
     n: usize,
     expected: usize,
@@ -154,12 +167,13 @@ unsafe fn get_vector<M: Model>(
 /// fmi2GetDerivatives.
 pub unsafe fn get_derivatives<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
     get_vector::<M>(
         c,
-        Function::GetDerivatives,
+        func.into(),
         derivatives,
         nx,
         M::DESCRIPTION.continuous_states,
@@ -171,12 +185,13 @@ pub unsafe fn get_derivatives<M: Model>(
 /// fmi2GetEventIndicators.
 pub unsafe fn get_event_indicators<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     indicators: *mut fmi2Real,
     ni: usize,
 ) -> fmi2Status {
     get_vector::<M>(
         c,
-        Function::GetEventIndicators,
+        func.into(),
         indicators,
         ni,
         M::DESCRIPTION.event_indicators,
@@ -188,12 +203,13 @@ pub unsafe fn get_event_indicators<M: Model>(
 /// fmi2GetContinuousStates.
 pub unsafe fn get_continuous_states<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
     get_vector::<M>(
         c,
-        Function::GetContinuousStates,
+        func.into(),
         x,
         nx,
         M::DESCRIPTION.continuous_states,
@@ -205,12 +221,13 @@ pub unsafe fn get_continuous_states<M: Model>(
 /// fmi2GetNominalsOfContinuousStates.
 pub unsafe fn get_nominals_of_continuous_states<M: Model>(
     c: fmi2Component,
+    func: impl Into<Call>,
     x_nominal: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
     get_vector::<M>(
         c,
-        Function::GetNominalsOfContinuousStates,
+        func.into(),
         x_nominal,
         nx,
         M::DESCRIPTION.continuous_states,

@@ -16,7 +16,7 @@ macro_rules! export_fmi2_model_exchange {
         pub unsafe extern "C" fn fmi2EnterEventMode(
             c: $crate::fmi_sys::fmi2::fmi2Component,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::exchange::enter_event_mode::<$model>(c)
+            $crate::exchange::enter_event_mode::<$model>(c, $crate::Function::EnterEventMode)
         }
         const _: $crate::fmi_sys::fmi2::fmi2EnterEventModeTYPE = Some(fmi2EnterEventMode);
 
@@ -27,7 +27,11 @@ macro_rules! export_fmi2_model_exchange {
             c: $crate::fmi_sys::fmi2::fmi2Component,
             event_info: *mut $crate::fmi_sys::fmi2::fmi2EventInfo,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::exchange::new_discrete_states::<$model>(c, event_info)
+            $crate::exchange::new_discrete_states::<$model>(
+                c,
+                $crate::Function::NewDiscreteStates,
+                event_info,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2NewDiscreteStatesTYPE = Some(fmi2NewDiscreteStates);
 
@@ -37,7 +41,10 @@ macro_rules! export_fmi2_model_exchange {
         pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(
             c: $crate::fmi_sys::fmi2::fmi2Component,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::exchange::enter_continuous_time_mode::<$model>(c)
+            $crate::exchange::enter_continuous_time_mode::<$model>(
+                c,
+                $crate::Function::EnterContinuousTimeMode,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2EnterContinuousTimeModeTYPE =
             Some(fmi2EnterContinuousTimeMode);
@@ -53,6 +60,7 @@ macro_rules! export_fmi2_model_exchange {
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
             $crate::exchange::completed_integrator_step::<$model>(
                 c,
+                $crate::Function::CompletedIntegratorStep,
                 enter_event_mode,
                 terminate_simulation,
             )
@@ -67,7 +75,7 @@ macro_rules! export_fmi2_model_exchange {
             c: $crate::fmi_sys::fmi2::fmi2Component,
             time: $crate::fmi_sys::fmi2::fmi2Real,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::exchange::set_time::<$model>(c, time)
+            $crate::exchange::set_time::<$model>(c, $crate::Function::SetTime, time)
         }
         const _: $crate::fmi_sys::fmi2::fmi2SetTimeTYPE = Some(fmi2SetTime);
 
@@ -79,7 +87,12 @@ macro_rules! export_fmi2_model_exchange {
             x: *const $crate::fmi_sys::fmi2::fmi2Real,
             nx: usize,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::exchange::set_continuous_states::<$model>(c, x, nx)
+            $crate::exchange::set_continuous_states::<$model>(
+                c,
+                $crate::Function::SetContinuousStates,
+                x,
+                nx,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2SetContinuousStatesTYPE = Some(fmi2SetContinuousStates);
 
@@ -91,7 +104,12 @@ macro_rules! export_fmi2_model_exchange {
             derivatives: *mut $crate::fmi_sys::fmi2::fmi2Real,
             nx: usize,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::exchange::get_derivatives::<$model>(c, derivatives, nx)
+            $crate::exchange::get_derivatives::<$model>(
+                c,
+                $crate::Function::GetDerivatives,
+                derivatives,
+                nx,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2GetDerivativesTYPE = Some(fmi2GetDerivatives);
 
@@ -103,7 +121,12 @@ macro_rules! export_fmi2_model_exchange {
             event_indicators: *mut $crate::fmi_sys::fmi2::fmi2Real,
             ni: usize,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::exchange::get_event_indicators::<$model>(c, event_indicators, ni)
+            $crate::exchange::get_event_indicators::<$model>(
+                c,
+                $crate::Function::GetEventIndicators,
+                event_indicators,
+                ni,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2GetEventIndicatorsTYPE = Some(fmi2GetEventIndicators);
 
@@ -115,7 +138,12 @@ macro_rules! export_fmi2_model_exchange {
             x: *mut $crate::fmi_sys::fmi2::fmi2Real,
             nx: usize,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::exchange::get_continuous_states::<$model>(c, x, nx)
+            $crate::exchange::get_continuous_states::<$model>(
+                c,
+                $crate::Function::GetContinuousStates,
+                x,
+                nx,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2GetContinuousStatesTYPE = Some(fmi2GetContinuousStates);
 
@@ -127,7 +155,12 @@ macro_rules! export_fmi2_model_exchange {
             x_nominal: *mut $crate::fmi_sys::fmi2::fmi2Real,
             nx: usize,
         ) -> $crate::fmi_sys::fmi2::fmi2Status {
-            $crate::exchange::get_nominals_of_continuous_states::<$model>(c, x_nominal, nx)
+            $crate::exchange::get_nominals_of_continuous_states::<$model>(
+                c,
+                $crate::Function::GetNominalsOfContinuousStates,
+                x_nominal,
+                nx,
+            )
         }
         const _: $crate::fmi_sys::fmi2::fmi2GetNominalsOfContinuousStatesTYPE =
             Some(fmi2GetNominalsOfContinuousStates);

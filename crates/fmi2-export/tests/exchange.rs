@@ -360,3 +360,108 @@ fn co_simulation_is_unchanged_and_refuses_model_exchange_calls() {
     let (st, _) = cs.new_discrete_states();
     assert_eq!(st, ERROR);
 }
+
+/// FMI 3.0's Model Exchange over the same functions: the same modes, sizes and time events,
+/// under FMI 3.0's calls (fmi3UpdateDiscreteStates for fmi2NewDiscreteStates, fmi3Boolean
+/// out-arguments, the two size queries).
+#[test]
+fn fmi3_model_exchange_runs_the_same_model() {
+    use fmi2_export::fmi_sys::fmi3::*;
+    use std::ffi::CString;
+    use std::ptr::{null, null_mut};
+    const OK3: fmi3Status = fmi3Status_fmi3OK;
+    const ERROR3: fmi3Status = fmi3Status_fmi3Error;
+    let name = CString::new("decay3").unwrap();
+    let token = CString::new(GUID).unwrap();
+    unsafe {
+        let c = fmi3InstantiateModelExchange(
+            name.as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            false,
+            null_mut(),
+            None,
+        );
+        assert!(!c.is_null());
+        let (mut e, mut t, mut early, mut last) = (false, false, false, 0.0);
+        // A Co-Simulation function on a Model Exchange instance.
+        assert_eq!(
+            fmi3DoStep(c, 0.0, 0.1, false, &mut e, &mut t, &mut early, &mut last),
+            ERROR3
+        );
+        assert_eq!(
+            fmi3SetFloat64(c, [vr::A].as_ptr(), 1, [2.0].as_ptr(), 1),
+            OK3
+        );
+        assert_eq!(
+            fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            OK3
+        );
+        assert_eq!(fmi3ExitInitializationMode(c), OK3);
+        let update = |c| {
+            let (mut again, mut term, mut nom, mut val, mut def, mut next) =
+                (true, true, true, true, false, f64::NAN);
+            let s = fmi3UpdateDiscreteStates(
+                c, &mut again, &mut term, &mut nom, &mut val, &mut def, &mut next,
+            );
+            (s, [again, term, nom, val, def], next)
+        };
+        assert_eq!(update(c), (OK3, [false, false, false, false, true], 1.0));
+        assert_eq!(fmi3EnterContinuousTimeMode(c), OK3);
+        let (mut nx, mut nz) = (0, 0);
+        assert_eq!(fmi3GetNumberOfContinuousStates(c, &mut nx), OK3);
+        assert_eq!(fmi3GetNumberOfEventIndicators(c, &mut nz), OK3);
+        assert_eq!((nx, nz), (1, 1));
+        let mut x = [f64::NAN];
+        assert_eq!(fmi3GetContinuousStates(c, x.as_mut_ptr(), 1), OK3);
+        assert_eq!(x, [1.0]);
+        // x' = -a x + u with a = 2, u = 1.
+        let mut dx = [f64::NAN];
+        assert_eq!(
+            fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), 1),
+            OK3
+        );
+        assert_eq!(dx, [-1.0]);
+        assert_eq!(fmi3SetTime(c, 0.5), OK3);
+        assert_eq!(fmi3SetContinuousStates(c, [0.25].as_ptr(), 1), OK3);
+        assert_eq!(
+            fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), 1),
+            OK3
+        );
+        assert_eq!(dx, [0.5]);
+        let mut z = [f64::NAN];
+        assert_eq!(fmi3GetEventIndicators(c, z.as_mut_ptr(), 1), OK3);
+        assert_eq!(z, [-0.25]);
+        let mut nominal = [f64::NAN];
+        assert_eq!(
+            fmi3GetNominalsOfContinuousStates(c, nominal.as_mut_ptr(), 1),
+            OK3
+        );
+        assert_eq!(nominal, [2.0]);
+        let (mut enter, mut terminate) = (true, true);
+        assert_eq!(
+            fmi3CompletedIntegratorStep(c, false, &mut enter, &mut terminate),
+            OK3
+        );
+        assert_eq!((enter, terminate), (false, false));
+        assert_eq!(
+            fmi3CompletedIntegratorStep(c, false, null_mut(), &mut terminate),
+            ERROR3
+        );
+        let mut two = [0.0; 2];
+        assert_eq!(fmi3GetContinuousStates(c, two.as_mut_ptr(), 2), ERROR3);
+        // The time event at 1: the tick counts, the next one is announced.
+        assert_eq!(fmi3SetTime(c, 1.0), OK3);
+        assert_eq!(fmi3EnterEventMode(c), OK3);
+        assert_eq!(update(c), (OK3, [false, false, false, false, true], 2.0));
+        let mut ticks = [f64::NAN];
+        assert_eq!(
+            fmi3GetFloat64(c, [vr::TICKS].as_ptr(), 1, ticks.as_mut_ptr(), 1),
+            OK3
+        );
+        assert_eq!(ticks, [1.0]);
+        assert_eq!(fmi3Terminate(c), OK3);
+        fmi3FreeInstance(c);
+    }
+}

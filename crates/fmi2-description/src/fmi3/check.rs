@@ -28,6 +28,12 @@ pub fn check_fmi3(fmi2: &ModelDescription, fmi3: &ModelDescription) -> Result<()
     if fmi3.cs_model_identifier != fmi2.cs_model_identifier {
         return Err("the Co-Simulation model identifiers differ".into());
     }
+    if fmi3.me_model_identifier != fmi2.me_model_identifier {
+        return Err("the Model Exchange model identifiers differ".into());
+    }
+    if fmi3.derivatives.len() != fmi2.derivatives.len() {
+        return Err("the numbers of continuous states differ".into());
+    }
     if fmi3.unit_definitions != fmi2.unit_definitions {
         return Err("the unit definitions differ".into());
     }

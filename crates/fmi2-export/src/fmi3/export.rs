@@ -1,5 +1,6 @@
 //! [`export_fmi3!`]: the exported FMI 3.0 functions of one FMU (the life cycle, Co-Simulation,
-//! FMU states), beside the FMI 2.0 ones.
+//! FMU states; values, Model Exchange and the refused rest in the macros it invokes), beside
+//! the FMI 2.0 ones.
 
 /// Emits, at the root of the invoking crate, the FMI 3.0 functions
 /// (`#[no_mangle] pub unsafe extern "C" fn fmi3…`) of the [`Model`](crate::Model) type given,
@@ -73,16 +74,24 @@ macro_rules! export_fmi3 {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             instance_name: $crate::fmi_sys::fmi3::fmi3String,
-            _token: $crate::fmi_sys::fmi3::fmi3String,
-            _resource_path: $crate::fmi_sys::fmi3::fmi3String,
+            token: $crate::fmi_sys::fmi3::fmi3String,
+            resource_path: $crate::fmi_sys::fmi3::fmi3String,
             _visible: $crate::fmi_sys::fmi3::fmi3Boolean,
-            _logging_on: $crate::fmi_sys::fmi3::fmi3Boolean,
+            logging_on: $crate::fmi_sys::fmi3::fmi3Boolean,
             environment: $crate::fmi_sys::fmi3::fmi3InstanceEnvironment,
             log_message: $crate::fmi_sys::fmi3::fmi3LogMessageCallback,
         ) -> $crate::fmi_sys::fmi3::fmi3Instance {
-            $crate::fmi3::functions::instantiate_refused("fmi3InstantiateModelExchange", instance_name, environment, log_message, <$model as $crate::Model>::LOG_CATEGORIES)
+            $crate::fmi3::exchange::instantiate_model_exchange::<$model>(
+                instance_name,
+                token,
+                resource_path,
+                logging_on,
+                environment,
+                log_message,
+            )
         }
-        const _: $crate::fmi_sys::fmi3::fmi3InstantiateModelExchangeTYPE = Some(fmi3InstantiateModelExchange);
+        const _: $crate::fmi_sys::fmi3::fmi3InstantiateModelExchangeTYPE =
+            Some(fmi3InstantiateModelExchange);
 
         #[doc = "FMI 3.0 `fmi3InstantiateScheduledExecution` of the model (see `fmi2_export::fmi3`)."]
         #[no_mangle]
@@ -258,5 +267,6 @@ macro_rules! export_fmi3 {
 
         $crate::export_fmi3_values!($model);
         $crate::export_fmi3_refused!($model);
+        $crate::export_fmi3_exchange!($model);
     };
 }

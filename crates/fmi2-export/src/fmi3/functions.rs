@@ -65,12 +65,12 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     let made = catch_unwind(AssertUnwindSafe(|| {
         make::<M>(
             "fmi3InstantiateCoSimulation",
+            Interface::CoSimulation,
             instance_name,
             token,
             resource_path,
             logging_on,
-            environment,
-            log_message,
+            (environment, log_message),
         )
         .and_then(|(inst, fallback)| {
             let fail = |m: String| {
@@ -111,17 +111,17 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     }
 }
 
-/// The checks of every FMI 3.0 instantiation (instance name, instantiation token) and the
-/// Co-Simulation instance with its logger and the fallback logger (see
-/// [`crate::functions::instantiate`]).
-unsafe fn make<M: Model>(
+/// The checks of every FMI 3.0 instantiation (instance name, instantiation token, Model
+/// Exchange only for an FMU whose description declares it) and the instance of `interface`
+/// with its logger and the fallback logger (see [`crate::functions::instantiate`]).
+pub(crate) unsafe fn make<M: Model>(
     function: &str,
+    interface: Interface,
     name: fmi3String,
     token: fmi3String,
     resource_path: fmi3String,
     logging_on: bool,
-    environment: fmi3InstanceEnvironment,
-    log_message: fmi3LogMessageCallback,
+    (environment, log_message): (fmi3InstanceEnvironment, fmi3LogMessageCallback),
 ) -> Option<(Instance<M>, Logger)> {
     let inst_name = if name.is_null() {
         CString::new("(null)").expect("no NUL")
@@ -142,13 +142,16 @@ unsafe fn make<M: Model>(
         false,
         M::LOG_CATEGORIES,
     );
-    let inst = Instance::<M>::new(logger, Interface::CoSimulation);
+    let inst = Instance::<M>::new(logger, interface);
     let fail = |m: String| {
         inst.log(Category::Error, &format!("{function}: {m}"));
         None
     };
     if name.is_null() {
         return fail("instanceName is NULL".into());
+    }
+    if interface == Interface::ModelExchange && !M::DESCRIPTION.model_exchange {
+        return fail("this FMU implements Co-Simulation only".into());
     }
     let given = c_str_lossy(token);
     if given != M::GUID {
@@ -169,8 +172,7 @@ unsafe fn make<M: Model>(
     Some((inst, fallback))
 }
 
-/// fmi3InstantiateModelExchange and fmi3InstantiateScheduledExecution: null, the reason
-/// logged through the master's callback.
+/// fmi3InstantiateScheduledExecution: null, the reason logged through the master's callback.
 pub unsafe fn instantiate_refused(
     function: &str,
     instance_name: fmi3String,
@@ -188,8 +190,8 @@ pub unsafe fn instantiate_refused(
         logger.log(
             Category::Error,
             &format!(
-                "{function}: this FMU's FMI 3.0 interface is Co-Simulation only (its FMI 3.0 \
-                 modelDescription.xml declares <CoSimulation> alone)"
+                "{function}: Scheduled Execution is not provided (the FMI 3.0 \
+                 modelDescription.xml declares no <ScheduledExecution>)"
             ),
         );
     }));

@@ -1,5 +1,5 @@
 //! The FMI 3.0 layer of the glue: the same [`Model`](crate::Model)s as FMI 3.0 Co-Simulation
-//! FMUs, through the same instances, guard, phase table, refusals, handle tables and state
+//! (and, where declared, Model Exchange) FMUs, through the same instances, guard, phase table, refusals, handle tables and state
 //! format as FMI 2.0.
 //!
 //! Nothing of the FMI 2.0 glue is copied here. Each FMI 3.0 function is a [`Call`] (its C name
@@ -26,11 +26,17 @@
 //! The exported symbols ([`export_fmi3!`](crate::export_fmi3)) sit beside the FMI 2.0 ones in
 //! the same library: their names do not clash, and one binary per FMU keeps one build and
 //! makes both versions run the same machine code, so their results agree bit for bit.
-//! Model Exchange and Scheduled Execution are refused at instantiation (the generated FMI 3.0
-//! descriptions declare Co-Simulation only).
+//! - [`exchange`]: Model Exchange for an FMU whose description declares it, over the glue's
+//!   FMI 2.0 Model Exchange functions: fmi3UpdateDiscreteStates is fmi2NewDiscreteStates (the
+//!   controller's sample instants and the motion profile's time events), the states, their
+//!   derivatives and nominals the same arrays.
+//!
+//! Scheduled Execution is refused at instantiation.
 
 pub mod access;
+pub mod exchange;
 mod export;
+mod export_exchange;
 mod export_refused;
 mod export_values;
 pub mod functions;
