@@ -14,6 +14,7 @@ fmi3InstantiateCoSimulation/fmi3EnterInitializationMode/fmi3DoStep), so any diff
 layers shows as a difference in the numbers.
 """
 
+import re
 import subprocess
 
 import fmpy
@@ -213,3 +214,22 @@ def test_fmpy_runs_the_fmi3_archive_as_model_exchange_as_the_fmi2_one(archives, 
             f"{model}: {name} differs between FMI 3.0 and FMI 2.0 Model Exchange by "
             f"{np.max(np.abs(r3[name] - r2[name])):.3e}"
         )
+
+
+def test_the_readme_fmi3_example_runs_and_matches_fmi2(archives, monkeypatch, capsys):
+    """The README's FMI 3.0 snippet, as a user copies it: the array's value reference and
+    dimension, and the peak strain of the FMI 2.0 archive under the same run."""
+    fmi2, fmi3 = archives["FlexibleLinkPiezo"]
+    readme = (REPO / "README.md").read_text()
+    [code] = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "fmi3/" in b]
+    code = code.replace("target/fmu/fmi3/FlexibleLinkPiezo.fmu", str(fmi3))
+    monkeypatch.chdir(REPO)
+    exec(compile(code, "README.md", "exec"), {})
+    out = capsys.readouterr().out
+    assert "FMI 3.0 natural_frequency: vr 20 elements [5]" in out, out
+    m = re.search(r"FMI 3.0 peak \|strain\|: (\S+)", out)
+    assert m, out
+    ref = fmpy.simulate_fmu(str(fmi2), stop_time=0.5, output_interval=1e-3,
+                            start_values={"actuator_voltage": 20.0}, output=["strain"])
+    peak = float(np.max(np.abs(ref["strain"])))
+    assert peak > 1e-6 and float(m.group(1)) == peak
