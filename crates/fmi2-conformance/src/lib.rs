@@ -10,7 +10,9 @@
 //!   `modelDescription.xml` read with `fmi2_description`;
 //! - [`cases`]: the glue-level conformance cases, each a function over a [`Subject`] (the
 //!   Model Exchange ones for every FMU that declares it);
-//! - [`probes`]: the handle probes, which a runner runs in child processes.
+//! - [`probes`]: the handle probes, which a runner runs in child processes;
+//! - [`fmi3`]: the FMI 3.0 master over each FMU's FMI 3.0 archive, which
+//!   `tests/every_fmu_fmi3.rs` runs the suite's FMI 3.0 cases with.
 //!
 //! `tests/every_fmu.rs` runs every case and probe on every FMU [`fmu_discovery::discover`]
 //! finds, so an FMU added to the workspace gets the suite with no new test file.
@@ -19,6 +21,7 @@
 pub mod functions;
 pub mod cases;
 pub mod exchange;
+pub mod fmi3;
 pub mod master;
 pub mod packed;
 pub mod probes;
