@@ -140,6 +140,8 @@ impl Model for Oscillator {
         model_exchange: true,
         continuous_states: 2,
         event_indicators: 0,
+        fmi3_time: 9999,
+        fmi3_arrays: &[],
     };
     const STATE_MAGIC: [u8; 8] = *b"OSCILLAT";
     const STATE_FORMAT_VERSION: u32 = 1;
