@@ -1,7 +1,8 @@
 //! The plant's static correction (`me_static_correction`) in process: under a static load two
 //! modes and the correction give the full model's static strain and tip deflection K⁻¹F
 //! (solved here by LU of the assembled stiffness), the outputs then follow the inputs
-//! directly, with all modes the correction changes nothing, and Co-Simulation ignores it.
+//! directly, with all modes the correction changes nothing, it follows the tunable thickness
+//! and piezo constant, and Co-Simulation ignores it.
 
 use flexible_link_piezo::model::{FlexibleLink, Parameters};
 use flexible_link_piezo::*;
@@ -142,4 +143,30 @@ fn co_simulation_ignores_the_correction() {
         rows
     };
     assert_eq!(run(true), run(false));
+}
+
+#[test]
+fn a_retuned_thickness_or_piezo_constant_retunes_the_correction() {
+    // The strain's gains are proportional to the link thickness (the gauge reads h/2 times
+    // the curvature) and the voltage's to d1: both tunable, so the correction follows them.
+    let f = me(4, true);
+    let x = [0.0; N];
+    let [strain_a, tip_a] = sensors(&f, &x, 5.0, 0.0);
+    let [strain_v, tip_v] = sensors(&f, &x, 0.0, 100.0);
+    let h = f.get_real(vr::LINK_THICKNESS);
+    let d1 = f.get_real(vr::PIEZO_CONSTANT);
+    // Tunable parameters change in event mode.
+    assert_eq!(f.enter_event_mode(), OK);
+    assert_eq!(f.set_real(vr::LINK_THICKNESS, 2.0 * h), OK, "{}", f.log());
+    assert_eq!(f.set_real(vr::PIEZO_CONSTANT, 3.0 * d1), OK, "{}", f.log());
+    assert_eq!(f.event_iteration(), None);
+    assert_eq!(f.enter_continuous_time_mode(), OK);
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+    let [s, t] = sensors(&f, &x, 5.0, 0.0);
+    assert!(close(s, 2.0 * strain_a) && close(t, tip_a), "{s:e} {t:e}");
+    let [s, t] = sensors(&f, &x, 0.0, 100.0);
+    assert!(
+        close(s, 6.0 * strain_v) && close(t, 3.0 * tip_v),
+        "{s:e} {t:e}"
+    );
 }
