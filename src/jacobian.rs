@@ -13,9 +13,9 @@
 //! `der(modal_velocity[k])`) and the outputs. Any other value reference is refused, named.
 //!
 //! The strain and tip deflection rows come from [`Linearization::gauge_rows`], the one place
-//! that says how the gauge outputs depend on the knowns: today the modal rows s·q and t·q; a
-//! correction of the truncated modes that adds direct θ̈ and E (and θ̇) terms to those outputs
-//! adds their partials there.
+//! that says how the gauge outputs depend on the knowns: the modal rows s·q and t·q, plus, with
+//! `me_static_correction`, the truncated modes' quasi-static gains on θ̈ and on E (through the
+//! driver's saturation), [`StaticCorrection`].
 //!
 //! [`ModalIntegrator::jacobian`]: crate::model::ModalIntegrator::jacobian
 //! [`hub_torque_gradient`]: crate::model::hub::hub_torque_gradient
@@ -23,7 +23,7 @@
 use fmi2_export::{refuse, variables, Context, Outcome};
 
 use crate::model::hub::{hub_torque_gradient, TorqueGradient};
-use crate::model::{FlexibleLink, ModalJacobian};
+use crate::model::{FlexibleLink, ModalJacobian, StaticCorrection};
 use crate::params::MODAL_SLOTS;
 use crate::plant::Plant;
 use crate::vr;
@@ -53,6 +53,8 @@ pub struct Linearization<'a> {
     slope: f64,
     /// The hub's own inertia, motor_torque = hub_torque + J_h θ̈.
     hub_inertia: f64,
+    /// The static correction's gains and d(applied E)/dE, when the outputs add it.
+    correction: Option<(StaticCorrection, f64)>,
 }
 
 impl<'a> Linearization<'a> {
@@ -64,6 +66,7 @@ impl<'a> Linearization<'a> {
         motor_acceleration: f64,
         voltage: f64,
         hub_inertia: f64,
+        correction: Option<&StaticCorrection>,
     ) -> Self {
         let s = link.state();
         Linearization {
@@ -73,6 +76,7 @@ impl<'a> Linearization<'a> {
             torque: hub_torque_gradient(link.beam(), link.integrator(), s, motor_acceleration, n),
             slope: link.actuator_moment_slope(voltage),
             hub_inertia,
+            correction: correction.map(|c| (c.clone(), c.applied_voltage_slope(voltage))),
         }
     }
 
@@ -147,14 +151,22 @@ impl<'a> Linearization<'a> {
     }
 
     /// The rows of the gauge strain and the tip deflection: s·q and t·q over the active
-    /// modes, the seam where a correction of the truncated modes adds its direct terms.
+    /// modes, and with the static correction its direct gains on θ̈ and on the requested E.
     pub fn gauge_rows(&self) -> (Vec<f64>, Vec<f64>) {
         let (strain, tip) = self.link.output_rows();
         let zeros = vec![0.0; self.n];
-        (
+        let mut rows = (
             self.row(&strain[..self.n], &zeros, 0.0, 0.0, 0.0),
             self.row(&tip[..self.n], &zeros, 0.0, 0.0, 0.0),
-        )
+        );
+        if let Some((c, voltage_slope)) = &self.correction {
+            let (a, e) = (self.accel(), self.voltage());
+            rows.0[a] += c.strain_per_acceleration;
+            rows.0[e] += c.strain_per_voltage * voltage_slope;
+            rows.1[a] += c.tip_per_acceleration;
+            rows.1[e] += c.tip_per_voltage * voltage_slope;
+        }
+        rows
     }
 
     /// The row over p of unknown `r`; the refusal names a value reference that is no state
@@ -228,6 +240,7 @@ impl Plant {
     ) -> Outcome {
         let n = self.active_modes(ctx);
         let (inputs, hub_inertia) = (self.inputs, self.params.hub_inertia);
+        let correction = self.static_correction(ctx)?.cloned();
         let link = self.link(ctx)?;
         let lin = Linearization::new(
             link,
@@ -235,6 +248,7 @@ impl Plant {
             inputs.motor_acceleration,
             inputs.actuator_voltage,
             hub_inertia,
+            correction.as_ref(),
         );
         let mut direction = vec![0.0; lin.width()];
         for (&r, &s) in knowns.iter().zip(seed) {

@@ -17,16 +17,19 @@ use fmi2_conformance::{in_process_functions, Fmu, Functions, OK};
 
 static FUNCTIONS: Functions = in_process_functions!();
 
-/// θ, θ̇ and ten slots each of q and q̇.
-const N: usize = 22;
+/// The modal slots of each kind.
+const SLOTS: u32 = MODAL_SLOTS as u32;
+
+/// θ, θ̇ and the slots of q and q̇.
+const N: usize = 2 + 2 * MODAL_SLOTS;
 
 /// The unknowns: the state derivatives in the states' order (der(θ) = motor_speed,
 /// der(motor_speed), der(q) = modal_velocity, der(modal_velocity)), then the outputs but
 /// motor_speed.
 fn unknowns() -> Vec<u32> {
     let mut u = vec![vr::MOTOR_SPEED, vr::DER_MOTOR_SPEED_];
-    u.extend(vr::MODAL_VELOCITY_1..=vr::MODAL_VELOCITY_10);
-    u.extend(vr::DER_MODAL_VELOCITY_1_..=vr::DER_MODAL_VELOCITY_10_);
+    u.extend(vr::MODAL_VELOCITY_1..vr::MODAL_VELOCITY_1 + SLOTS);
+    u.extend(vr::DER_MODAL_VELOCITY_1_..vr::DER_MODAL_VELOCITY_1_ + SLOTS);
     u.extend([
         vr::STRAIN,
         vr::TIP_DEFLECTION,
@@ -60,8 +63,8 @@ const INPUTS: [u32; 3] = [
 /// The knowns: the states in their order, then the inputs.
 fn knowns() -> Vec<u32> {
     let mut k = vec![vr::MOTOR_ANGLE, vr::MOTOR_SPEED];
-    k.extend(vr::MODAL_DISPLACEMENT_1..=vr::MODAL_DISPLACEMENT_10);
-    k.extend(vr::MODAL_VELOCITY_1..=vr::MODAL_VELOCITY_10);
+    k.extend(vr::MODAL_DISPLACEMENT_1..vr::MODAL_DISPLACEMENT_1 + SLOTS);
+    k.extend(vr::MODAL_VELOCITY_1..vr::MODAL_VELOCITY_1 + SLOTS);
     k.extend(INPUTS);
     k
 }
@@ -72,14 +75,17 @@ struct Case {
     stiffening: bool,
     me_modes: i32,
     voltage: f64,
+    /// `me_static_correction`: strain and tip deflection gain direct θ̈ and E terms.
+    static_correction: bool,
 }
 
 /// The point's knowns: θ = 0.3 rad, θ̇ = 6 rad/s, q and q̇ of the nominals' size and mixed
 /// signs, θ̈ = 2.5 rad/s², drive_torque 0.7 N·m (ignored), and the case's voltage.
 fn point(nominal: &[f64], voltage: f64) -> Vec<f64> {
     let mut x = vec![0.3, 6.0];
-    x.extend((0..10).map(|k| 0.4 * nominal[2 + k] * (1.3 * k as f64 + 0.5).sin()));
-    x.extend((0..10).map(|k| 0.3 * nominal[12 + k] * (0.7 * k as f64 + 0.2).cos()));
+    let slots = MODAL_SLOTS;
+    x.extend((0..slots).map(|k| 0.4 * nominal[2 + k] * (1.3 * k as f64 + 0.5).sin()));
+    x.extend((0..slots).map(|k| 0.3 * nominal[2 + slots + k] * (0.7 * k as f64 + 0.2).cos()));
     x.extend([2.5, voltage, 0.7]);
     x
 }
@@ -91,6 +97,8 @@ fn instance(case: &Case) -> (Fmu, Vec<f64>) {
     let f = Fmu::instantiate_model_exchange(&FUNCTIONS, GUID, case.name);
     assert_eq!(f.set_integer(vr::ME_MODES, case.me_modes), OK);
     assert_eq!(f.set_boolean(vr::GEOMETRIC_STIFFENING, case.stiffening), OK);
+    let correction = case.static_correction;
+    assert_eq!(f.set_boolean(vr::ME_STATIC_CORRECTION, correction), OK);
     let params = [(vr::MASS_DAMPING, 2.0), (vr::HUB_INERTIA, 3e-3)];
     assert_eq!(f.initialise(&params), OK, "{}", f.log());
     f.event_iteration();
@@ -200,6 +208,7 @@ fn every_column_meets_central_differences_with_and_without_stiffening() {
                 stiffening,
                 me_modes: 10,
                 voltage: 40.0,
+                static_correction: false,
             },
             1e-9,
         );
@@ -218,6 +227,7 @@ fn beyond_the_drivers_limits_the_voltage_has_no_effect() {
             stiffening: true,
             me_modes: 10,
             voltage,
+            static_correction: false,
         };
         assert_agrees(&case, 1e-9);
         let (f, scale) = instance(&case);
@@ -235,6 +245,7 @@ fn at_the_drivers_limit_the_derivative_is_the_one_from_inside() {
         stiffening: true,
         me_modes: 10,
         voltage: 150.0,
+        static_correction: false,
     };
     let (f, scale) = instance(&case);
     let x = point(&scale, 150.0);
@@ -273,12 +284,13 @@ fn inactive_slots_are_knowns_and_unknowns_of_nothing() {
         stiffening: true,
         me_modes: 4,
         voltage: -25.0,
+        static_correction: false,
     };
     assert_agrees(&case, 1e-9);
     let (f, scale) = instance(&case);
     set(&f, &point(&scale, -25.0));
     let u = unknowns();
-    for k in 4..10 {
+    for k in 4..SLOTS {
         for known in [vr::MODAL_DISPLACEMENT_1 + k, vr::MODAL_VELOCITY_1 + k] {
             let (st, col) = f.directional_derivative(&u, &[known], &[1.0]);
             assert_eq!(st, OK, "{}", f.log());
@@ -297,6 +309,7 @@ fn other_references_modes_and_interfaces_are_refused_naming_them() {
         stiffening: false,
         me_modes: 10,
         voltage: 0.0,
+        static_correction: false,
     };
     let (f, _) = instance(&case);
     let name = "fmi2GetDirectionalDerivative";
@@ -353,4 +366,48 @@ fn other_references_modes_and_interfaces_are_refused_naming_them() {
             .0,
         &[name, "not provided in Co-Simulation"],
     );
+}
+
+/// With `me_static_correction` the strain and the tip deflection depend directly on θ̈ and,
+/// inside the driver's range, on E: the columns still meet central differences of the
+/// corrected outputs (four modes kept, so the correction is large), and those direct terms
+/// are there (the partials of strain over θ̈ and E differ from the uncorrected ones).
+#[test]
+fn the_static_correction_adds_its_direct_terms() {
+    let at = |static_correction: bool, voltage: f64| {
+        let case = Case {
+            name: if static_correction {
+                "corrected"
+            } else {
+                "plain"
+            },
+            stiffening: true,
+            me_modes: 4,
+            voltage,
+            static_correction,
+        };
+        assert_agrees(&case, 1e-9);
+        let (f, scale) = instance(&case);
+        set(&f, &point(&scale, voltage));
+        let knowns = [vr::MOTOR_ACCELERATION, vr::ACTUATOR_VOLTAGE];
+        let outputs = [vr::STRAIN, vr::TIP_DEFLECTION];
+        let mut d = Vec::new();
+        for k in knowns {
+            let (st, col) = f.directional_derivative(&outputs, &[k], &[1.0]);
+            assert_eq!(st, OK, "{}", f.log());
+            d.extend(col);
+        }
+        d
+    };
+    let (plain, corrected) = (at(false, 40.0), at(true, 40.0));
+    assert_eq!(
+        plain,
+        vec![0.0; 4],
+        "without it the gauge reads the states alone"
+    );
+    assert!(corrected.iter().all(|&d| d != 0.0), "{corrected:?}");
+    // Beyond the driver's range only θ̈'s terms remain.
+    let saturated = at(true, 400.0);
+    assert_eq!(saturated[0..2], corrected[0..2]);
+    assert_eq!(saturated[2..4], [0.0, 0.0]);
 }

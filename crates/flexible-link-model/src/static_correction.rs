@@ -120,6 +120,18 @@ impl StaticCorrection {
         requested.clamp(self.voltage_min, self.voltage_max)
     }
 
+    /// d(applied voltage)/d(requested) at `requested`: 1 on the driver's range (its ends
+    /// included, the side the driver follows), 0 beyond it and for a range of one voltage,
+    /// the convention of the actuator's moment slope.
+    pub fn applied_voltage_slope(&self, requested: f64) -> f64 {
+        let (low, high) = (self.voltage_min, self.voltage_max);
+        if low < high && (low..=high).contains(&requested) {
+            1.0
+        } else {
+            0.0
+        }
+    }
+
     /// Δε for hub acceleration `motor_acceleration` and the `requested` actuator voltage.
     pub fn strain(&self, motor_acceleration: f64, requested: f64) -> f64 {
         self.strain_per_acceleration * motor_acceleration
