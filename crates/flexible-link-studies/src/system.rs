@@ -1,12 +1,15 @@
 //! The closed loop of the three packed FMUs, motion → plant → controller → plant, stepped at
-//! the case's communication step (1 ms unless a study asks otherwise) through the importer, and the controller FMU's discrete transfer function identified
-//! from its impulse response (so that the linear analysis uses the filter the FMU runs).
+//! the case's communication step (1 ms unless a study asks otherwise) through the importer,
+//! and the controller FMU's discrete transfer function identified from its impulse response (so that the linear analysis uses the filter the FMU runs).
 //!
-//! Order at each communication point t_k, as the descriptions' dependencies ask: the motion
-//! FMU's `motor_acceleration` (the mean over the coming step, no feedthrough) and the plant's
-//! `strain` (no feedthrough) are read; the strain is set on the controller, whose
-//! `actuator_voltage` depends directly on it and is read at once; both plant inputs are set;
-//! then each FMU steps from t_k to t_k + H. This is the loop with no sample of delay.
+//! Order at each communication point t_k: the motion FMU's `motor_acceleration` (the mean
+//! over the coming step, no feedthrough) and the plant's `strain` are read; the strain is set
+//! on the controller, whose `actuator_voltage` depends directly on it and is read at once;
+//! both plant inputs are set; then each FMU steps from t_k to t_k + H. This is the loop with no
+//! sample of delay. The plant's description declares strain dependent on its inputs, for Model
+//! Exchange's static correction (FMI 2.0 has one `<ModelStructure>` for both interfaces); in
+//! Co-Simulation the strain at t_k is the state's alone, which is why reading it before setting
+//! the inputs closes no algebraic loop.
 
 use super::sim::{ParamSet, H};
 use flexible_link_model::linear::Controller as LinearController;
