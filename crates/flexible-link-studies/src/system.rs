@@ -1,6 +1,7 @@
 //! The closed loop of the three packed FMUs, motion → plant → controller → plant, stepped at
 //! the case's communication step (1 ms unless a study asks otherwise) through the importer,
-//! and the controller FMU's discrete transfer function identified from its impulse response (so that the linear analysis uses the filter the FMU runs).
+//! and the controller FMU's discrete transfer function identified from its impulse response
+//! (so that the linear analysis uses the filter the FMU runs).
 //!
 //! Order at each communication point t_k: the motion FMU's `motor_acceleration` (the mean
 //! over the coming step, no feedthrough) and the plant's `strain` are read; the strain is set
