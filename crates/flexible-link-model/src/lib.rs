@@ -7,11 +7,13 @@
 
 pub mod actuator;
 pub mod assembly;
+mod band;
 pub mod calibrate;
 pub mod element;
 pub mod free_hub;
 pub mod hub;
 pub mod integrator;
+mod inverse;
 pub mod linear;
 pub mod link;
 pub mod mesh;

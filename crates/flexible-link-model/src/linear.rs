@@ -19,7 +19,6 @@ use thiserror::Error;
 
 use super::actuator::PiezoPatch;
 use super::link::FlexibleLink;
-use super::modes::Modes;
 use super::params::{ParameterError, Parameters};
 use super::sensor::{deflection_row, StrainGauge};
 
@@ -104,10 +103,9 @@ impl LinearModel {
         let mesh = &beam.mesh;
         // The integrator's own basis, so that q here is the q of the link's state.
         let phi = link.integrator().shapes();
-        // The same deterministic eigen analysis FlexibleLink::new ran, for its ω².
-        let modes = Modes::try_at_rest(beam).ok_or(LinearError::Eigen)?;
+        // The ω² of the eigen analysis FlexibleLink::new ran, kept by the integrator.
         let n = phi.ncols();
-        let omega2 = modes.eigenvalues.clone();
+        let omega2 = DVector::from_column_slice(link.integrator().eigenvalues());
         let damping = omega2.map(|w2| beam.stiffness_damping * w2 + beam.mass_damping);
         let speed2 = motor_speed * motor_speed;
         let mut stiffness = DMatrix::from_diagonal(&omega2);

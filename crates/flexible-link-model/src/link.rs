@@ -243,6 +243,21 @@ impl FlexibleLink {
     /// stiffening setting. Empty when the speed is so large that the eigen analysis overflows
     /// (every mode is then divergent).
     pub fn natural_frequencies(&self, motor_speed: f64) -> Vec<f64> {
+        if !self.params.geometric_stiffening {
+            // (K − θ̇²M) φ = (λ − θ̇²) M φ: the resting modes, each λ shifted by −θ̇², with no
+            // second eigen analysis (its Rayleigh quotients subtract the same θ̇²).
+            let speed2 = motor_speed * motor_speed;
+            if !speed2.is_finite() {
+                return Vec::new();
+            }
+            let hz = |l: f64| (l - speed2).max(0.0).sqrt() / (2.0 * std::f64::consts::PI);
+            return self
+                .integrator
+                .eigenvalues()
+                .iter()
+                .map(|&l| hz(l))
+                .collect();
+        }
         Modes::try_at_speed(&self.beam, motor_speed, self.params.geometric_stiffening)
             .map_or_else(Vec::new, |m| m.frequencies_hz)
     }

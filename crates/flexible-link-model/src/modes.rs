@@ -3,6 +3,8 @@
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use super::assembly::Beam;
+use super::band::{bandwidth, BandCholesky};
+use super::inverse::Inverse;
 use super::mesh::Mesh;
 
 /// Modes, lowest first. `shapes` columns are mass-normalised: Φᵀ M Φ = I, Φᵀ K Φ = diag(ω²).
@@ -31,12 +33,16 @@ impl Modes {
     /// Two symmetric eigen problems share the work (docs/MODEL.md, section Eigen analysis).
     /// QR on A = L⁻¹ K L⁻ᵀ (M = L Lᵀ) finds each λ to an absolute error of about ε·λmax: the
     /// high modes to full relative precision, the low ones not when a very stiff element sits
-    /// beside soft ones. When K is positive definite, QR on B = R⁻¹ M R⁻ᵀ (K = R Rᵀ), whose
-    /// eigenvalues are 1/λ, finds each 1/λ to about ε/λ₁: the low modes to full relative
-    /// precision of the computed B, which for fine meshes is itself limited (about 3e-9 with 112
-    /// elements). Each mode is taken from the problem that resolves it better; the two errors
-    /// are equal at λ = √(λ₁ λmax). [`Modes::at_rest`] and [`Modes::at_speed`] go further: they
-    /// replace the low modes' eigenvalues by Rayleigh quotients with element-wise energies.
+    /// beside soft ones. When K is positive definite, the inverse problem B = R⁻¹ M R⁻ᵀ
+    /// (K = R Rᵀ), whose eigenvalues are 1/λ, gives each 1/λ to about ε/λ₁: the low modes to
+    /// full relative precision. Each mode is taken from the problem that resolves it better;
+    /// the two errors are equal at λ = √(λ₁ λmax). Only the modes below that split are taken
+    /// from B, so they are found by subspace iteration on K⁻¹M from the direct problem's
+    /// shapes (banded solves, B never formed), with the dense QR on B as the fallback should
+    /// the iteration not settle. Both factors are banded (K and M couple neighbouring nodes
+    /// only), so everything but the QR on A costs O(n²) or less. [`Modes::at_rest`] and
+    /// [`Modes::at_speed`] go further: they replace the low modes' eigenvalues by Rayleigh
+    /// quotients with element-wise energies.
     pub fn try_solve(stiffness: &DMatrix<f64>, mass: &DMatrix<f64>) -> Option<Modes> {
         Modes::solve_split(stiffness, mass).map(|(modes, _)| modes)
     }
@@ -46,23 +52,33 @@ impl Modes {
         if !(finite(stiffness) && finite(mass)) {
             return None;
         }
-        let mass_factor = mass.clone().cholesky()?.unpack();
+        // Both factors keep the matrices' band, so every solve below is O(n) per vector.
+        let width = bandwidth(stiffness).max(bandwidth(mass));
+        let mass_factor = BandCholesky::new(mass, width)?;
         // A = L⁻¹ K L⁻ᵀ, symmetric; its eigenvectors y give φ = L⁻ᵀ y.
-        let (mut eigenvalues, y) = ascending_eigen(congruence(&mass_factor, stiffness)?)?;
-        let mut shapes = mass_factor.tr_solve_lower_triangular(&y)?;
+        let a = mass_factor.congruence(stiffness);
+        if !finite(&a) {
+            return None;
+        }
+        let (mut eigenvalues, y) = ascending_eigen(a)?;
+        let mut shapes = mass_factor.solve_upper_matrix(&y);
         let mut low = 0;
-        if let Some((inverse_eigenvalues, z, stiffness_factor)) = inverse_problem(stiffness, mass) {
-            let n = eigenvalues.len();
-            let (lowest, highest) = (1.0 / inverse_eigenvalues[n - 1], eigenvalues[n - 1]);
-            let split = lowest.sqrt() * highest.sqrt();
-            low = (0..n).take_while(|&i| eigenvalues[i] <= split).count();
-            // B's eigenvalues ascend, so its last columns are the lowest modes.
-            let low_shapes =
-                stiffness_factor.tr_solve_lower_triangular(&z.columns(n - low, low))?;
-            for j in 0..low {
-                let mu = inverse_eigenvalues[n - 1 - j];
-                eigenvalues[j] = 1.0 / mu;
-                shapes.set_column(j, &(low_shapes.column(low - 1 - j) / mu.sqrt()));
+        if let Some(stiffness_factor) = BandCholesky::new(stiffness, width) {
+            let inverse = Inverse {
+                factor: &stiffness_factor,
+                mass,
+                width,
+                direct: &eigenvalues,
+            };
+            let found = inverse
+                .by_subspace_iteration(&shapes)
+                .or_else(|| inverse.by_dense_solve());
+            if let Some((values, low_shapes)) = found {
+                low = values.len();
+                for (j, value) in values.into_iter().enumerate() {
+                    eigenvalues[j] = value;
+                    shapes.set_column(j, &low_shapes.column(j));
+                }
             }
         }
         if !(finite(&shapes) && eigenvalues.iter().all(|x| x.is_finite())) {
@@ -177,21 +193,12 @@ fn banded_form(a: &DMatrix<f64>, x: &[f64]) -> f64 {
         .sum()
 }
 
-fn finite(m: &DMatrix<f64>) -> bool {
+pub(crate) fn finite(m: &DMatrix<f64>) -> bool {
     m.iter().all(|x| x.is_finite())
 }
 
-/// F⁻¹ X F⁻ᵀ for lower triangular F and symmetric X, symmetrised against rounding; None when it
-/// overflows.
-fn congruence(factor: &DMatrix<f64>, x: &DMatrix<f64>) -> Option<DMatrix<f64>> {
-    let y = factor.solve_lower_triangular(x)?;
-    let a = factor.solve_lower_triangular(&y.transpose())?;
-    let a = (&a + a.transpose()) * 0.5;
-    finite(&a).then_some(a)
-}
-
 /// Eigenvalues of a symmetric matrix in ascending order, with their eigenvectors as columns.
-fn ascending_eigen(a: DMatrix<f64>) -> Option<(DVector<f64>, DMatrix<f64>)> {
+pub(crate) fn ascending_eigen(a: DMatrix<f64>) -> Option<(DVector<f64>, DMatrix<f64>)> {
     // nalgebra's SymmetricEigen::new is try_new(a, default epsilon, no iteration limit).
     let n = a.nrows();
     let eig = SymmetricEigen::try_new(a, f64::EPSILON, 1000 * n.max(1))?;
@@ -200,17 +207,6 @@ fn ascending_eigen(a: DMatrix<f64>) -> Option<(DVector<f64>, DMatrix<f64>)> {
     let values = DVector::from_iterator(n, order.iter().map(|&i| eig.eigenvalues[i]));
     let vectors = eig.eigenvectors.select_columns(&order);
     Some((values, vectors))
-}
-
-/// The eigenvalues 1/λ (ascending) and eigenvectors z of B = R⁻¹ M R⁻ᵀ, and R (K = R Rᵀ);
-/// None when K is not positive definite (a hub speed beyond divergence) or B overflows.
-fn inverse_problem(
-    stiffness: &DMatrix<f64>,
-    mass: &DMatrix<f64>,
-) -> Option<(DVector<f64>, DMatrix<f64>, DMatrix<f64>)> {
-    let factor = stiffness.clone().cholesky()?.unpack();
-    let (values, vectors) = ascending_eigen(congruence(&factor, mass)?)?;
-    (values[values.len() - 1] > 0.0).then_some((values, vectors, factor))
 }
 
 #[cfg(test)]
