@@ -1,0 +1,141 @@
+"""Where libcosim's time goes in the three-FMU system: prints µs per 1 ms step.
+
+Runs, each `--repeats` times (median reported), 10 s at 1 ms steps of:
+
+- `system`: target/fmu/FlexibleLinkSystem.ssp as `cargo fmu build` wrote it (motion profile,
+  plant, controller, three connections);
+- `empty`: an execution with no component, the engine's own cost per step;
+- `motion`, `plant`, `controller`: each of the system's FMUs alone in an execution, at the
+  system's own parameter values where they matter (the plant is driven by the motion profile's
+  move through `motor_acceleration` only in `system`; alone it runs at rest, its steady step);
+- `motion+plant`: the profile and the plant with the θ̈ connection, no controller.
+
+The difference between `system` and the sum of the parts is what the connections and the
+engine's per-component bookkeeping cost. Figures are wall-clock on whatever machine runs this,
+with its load average printed beside them: a measurement, not a test.
+
+    PYTHONPATH=python /tmp/base/.venv/bin/python python/benchmarks/libcosim_bench.py
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+from pathlib import Path
+
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimSlave import CosimLocalSlave
+
+STEP_NS = 1_000_000
+STOP_NS = 10_000_000_000
+STEPS = STOP_NS // STEP_NS
+
+
+def fmu_dir() -> Path:
+    """target/fmu of the repository this script sits in."""
+    return Path(__file__).resolve().parents[2] / "target" / "fmu"
+
+
+def refs(execution: CosimExecution, index: int) -> dict[str, int]:
+    """Variable name → value reference of one component."""
+    out = {}
+    for v in execution.slave_variables(index):
+        name = v.name.decode() if isinstance(v.name, bytes) else v.name
+        out[name] = v.reference
+    return out
+
+
+def add(execution: CosimExecution, model: str, name: str) -> int:
+    """Adds target/fmu/<model>.fmu as component `name`; its index."""
+    return execution.add_local_slave(CosimLocalSlave(str(fmu_dir() / f"{model}.fmu"), name))
+
+
+def motion_values(execution: CosimExecution, index: int) -> None:
+    """The system's bang-bang quarter turn in 0.3 s, θ̈ averaged over each 1 ms step."""
+    r = refs(execution, index)
+    execution.integer_initial_value(index, r["profile"], 2)
+    execution.real_initial_value(index, r["angle"], 1.5707963267948966)
+    execution.real_initial_value(index, r["duration"], 0.3)
+    execution.real_initial_value(index, r["communication_step"], STEP_NS / 1e9)
+
+
+def controller_values(execution: CosimExecution, index: int) -> None:
+    """The system's PPF (ωf at the plant's first natural frequency, 9.615 Hz at its defaults)."""
+    r = refs(execution, index)
+    execution.integer_initial_value(index, r["law"], 3)
+    for name, value in [
+        ("ppf_frequency", 9.615179602437241),
+        ("ppf_damping", 0.5),
+        ("ppf_gain", 2000.0),
+        ("piezo_constant", 1e-3),
+        ("sample_period", STEP_NS / 1e9),
+    ]:
+        execution.real_initial_value(index, r[name], value)
+
+
+def build(case: str) -> CosimExecution:
+    """The execution of one case, not yet stepped."""
+    if case == "system":
+        return CosimExecution.from_ssp_file(str(fmu_dir() / "FlexibleLinkSystem.ssp"))
+    execution = CosimExecution.from_step_size(STEP_NS)
+    if case == "empty":
+        return execution
+    if case in ("motion", "motion+plant"):
+        motion = add(execution, "MotionProfile", "motion")
+        motion_values(execution, motion)
+    if case in ("plant", "motion+plant"):
+        plant = add(execution, "FlexibleLinkPiezo", "plant")
+    if case == "motion+plant":
+        execution.connect_real_variables(
+            motion,
+            refs(execution, motion)["motor_acceleration"],
+            plant,
+            refs(execution, plant)["motor_acceleration"],
+        )
+    if case == "controller":
+        controller_values(execution, add(execution, "FlexibleLinkController", "controller"))
+    return execution
+
+
+def time_case(case: str) -> float:
+    """µs per step of 10 s at 1 ms, the first step (initialisation) excluded."""
+    execution = build(case)
+    execution.step(1)
+    start = time.perf_counter()
+    execution.step(STEPS - 1)
+    elapsed = time.perf_counter() - start
+    return elapsed / (STEPS - 1) * 1e6
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=5)
+    args = parser.parse_args()
+    # libcosim's default level traces every FMI call to stderr, which would be most of a step.
+    log_output_level(CosimLogLevel.ERROR)
+    cases = ["empty", "motion", "plant", "controller", "motion+plant", "system"]
+    print(f"load average before: {os.getloadavg()}")
+    results = {}
+    for _ in range(args.repeats):
+        # Interleaved, so that a change of the machine's load hits every case alike.
+        for case in cases:
+            results.setdefault(case, []).append(time_case(case))
+    print(f"load average after: {os.getloadavg()}")
+    for case in cases:
+        xs = results[case]
+        print(
+            f"{case:>13}: median {statistics.median(xs):7.2f} µs/step "
+            f"(min {min(xs):.2f}, max {max(xs):.2f}, {len(xs)} runs)"
+        )
+    parts = sum(statistics.median(results[c]) for c in ("motion", "plant", "controller"))
+    empty = statistics.median(results["empty"])
+    system = statistics.median(results["system"])
+    print(f"parts alone, summed: {parts:.2f} µs/step; the engine alone {empty:.2f}")
+    print(f"system minus parts: {system - parts:.2f} µs/step (connections and bookkeeping)")
+
+
+if __name__ == "__main__":
+    main()
