@@ -8,7 +8,10 @@ Runs, each `--repeats` times (median reported), 10 s at 1 ms steps of:
 - `motion`, `plant`, `controller`: each of the system's FMUs alone in an execution, at the
   system's own parameter values where they matter (the plant is driven by the motion profile's
   move through `motor_acceleration` only in `system`; alone it runs at rest, its steady step);
-- `motion+plant`: the profile and the plant with the θ̈ connection, no controller.
+- `motion+plant`: the profile and the plant with the θ̈ connection, no controller;
+- `plant+controller`: the feedback loop alone (strain → controller → voltage → plant), the
+  hub at rest;
+- `unconnected`: all three FMUs at the system's values, no connection (the plant at rest).
 
 The difference between `system` and the sum of the parts is what the connections and the
 engine's per-component bookkeeping cost. Figures are wall-clock on whatever machine runs this,
@@ -83,10 +86,10 @@ def build(case: str) -> CosimExecution:
     execution = CosimExecution.from_step_size(STEP_NS)
     if case == "empty":
         return execution
-    if case in ("motion", "motion+plant"):
+    if case in ("motion", "motion+plant", "unconnected"):
         motion = add(execution, "MotionProfile", "motion")
         motion_values(execution, motion)
-    if case in ("plant", "motion+plant"):
+    if case in ("plant", "motion+plant", "unconnected", "plant+controller"):
         plant = add(execution, "FlexibleLinkPiezo", "plant")
     if case == "motion+plant":
         execution.connect_real_variables(
@@ -95,8 +98,15 @@ def build(case: str) -> CosimExecution:
             plant,
             refs(execution, plant)["motor_acceleration"],
         )
-    if case == "controller":
-        controller_values(execution, add(execution, "FlexibleLinkController", "controller"))
+    if case in ("controller", "unconnected", "plant+controller"):
+        controller = add(execution, "FlexibleLinkController", "controller")
+        controller_values(execution, controller)
+    if case == "plant+controller":
+        p, c = refs(execution, plant), refs(execution, controller)
+        execution.connect_real_variables(plant, p["strain"], controller, c["strain"])
+        execution.connect_real_variables(
+            controller, c["actuator_voltage"], plant, p["actuator_voltage"]
+        )
     return execution
 
 
@@ -116,7 +126,16 @@ def main() -> None:
     args = parser.parse_args()
     # libcosim's default level traces every FMI call to stderr, which would be most of a step.
     log_output_level(CosimLogLevel.ERROR)
-    cases = ["empty", "motion", "plant", "controller", "motion+plant", "system"]
+    cases = [
+        "empty",
+        "motion",
+        "plant",
+        "controller",
+        "motion+plant",
+        "plant+controller",
+        "unconnected",
+        "system",
+    ]
     print(f"load average before: {os.getloadavg()}")
     results = {}
     for _ in range(args.repeats):
@@ -134,7 +153,9 @@ def main() -> None:
     empty = statistics.median(results["empty"])
     system = statistics.median(results["system"])
     print(f"parts alone, summed: {parts:.2f} µs/step; the engine alone {empty:.2f}")
-    print(f"system minus parts: {system - parts:.2f} µs/step (connections and bookkeeping)")
+    print(f"system minus parts: {system - parts:.2f} µs/step")
+    unconnected = statistics.median(results["unconnected"])
+    print(f"system minus unconnected: {system - unconnected:.2f} µs/step (the connections)")
 
 
 if __name__ == "__main__":
