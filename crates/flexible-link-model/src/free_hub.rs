@@ -15,18 +15,26 @@
 //! ```
 //!
 //! one in each interval (ωₖ², ωₖ₊₁²) and one above ωₙ², with shapes qₖ ∝ gᵢ / (ωᵢ² − λₖ),
-//! θₖ = −gᵀqₖ / J_t. The stiffness-proportional damping αK is diagonal in these modes too, so each
-//! coupled mode is advanced by its exact [`Propagator`]. What is not (hub friction b, the mass
-//! damping β, the softening θ̇²(I − G) q, which depends on the state's own θ̇) is carried as a
-//! forcing, predicted and corrected once per substep of at most `max_substep`.
+//! θₖ = −gᵀqₖ / J_t. The damping is not diagonal in them, but nearly: the stiffness damping αK
+//! and βM_c are, and the rest of the friction and mass damping acts through θ̇ alone, so in
+//! the coupled modes D = diag(αλ + β) + a rᵀ with θ̇ = rᵀη̇. Over a substep of at most
+//! `max_substep` the linear system is advanced exactly: the rigid and the low modes (those a
+//! substep resolves, λhs² ≤ π²) as one block by its matrix exponential, full D included, each
+//! stiff mode by its own exact [`crate::propagator::Propagator`]. The stiff modes' share of
+//! a rᵀ (the hub hardly loads them and αλ overdamps them) and the softening θ̇²(I − G)q, which
+//! depends on the state's own θ̇, are carried as a forcing, predicted and corrected once per
+//! substep.
 
 use nalgebra::{DMatrix, DVector};
 
 use super::assembly::Beam;
 use super::integrator::{ModalIntegrator, MAX_SUBSTEP};
-use super::propagator::Propagator;
 use super::recent::Recent;
 use super::state::LinkState;
+
+mod update;
+
+use update::SubstepUpdate;
 
 /// The excitation of a torque-driven step over [0, h]: drive torque and actuator moment, each
 /// varying linearly.
@@ -58,12 +66,19 @@ pub struct FreeHub {
     eigenvalues: Vec<f64>,
     /// Column k: coupled mode k over (θ, q), mass-normalised.
     shapes: DMatrix<f64>,
-    /// Each coupled mode's damping: αλₖ plus the diagonal of the friction's and the mass
-    /// damping's part in these modes (their off-diagonal part is carried).
-    damping: Vec<f64>,
+    /// The damping in the coupled modes, D = diag(d) + a rᵀ (r = `theta_row`): d = αλ + β.
+    damping_diagonal: DVector<f64>,
+    /// a = Yᵀu: the friction's and the mass damping moment's modal load per unit θ̇.
+    damping_load: DVector<f64>,
+    /// Yᵀ diag(0, G) Y with geometric stiffening.
+    stiffening: Option<DMatrix<f64>>,
+    /// Row θ of Y: θ̇ = rᵀη̇, and the drive torque's modal load.
+    theta_row: DVector<f64>,
+    /// Yᵀ(0, Φᵀb): the unit actuator moment's modal load.
+    moment_modal: DVector<f64>,
     /// The longest substep [s].
     pub max_substep: f64,
-    props: Recent<u64, Vec<Propagator>>,
+    updates: Recent<u64, SubstepUpdate>,
 }
 
 /// The root of the secular function in (lo, lo + width) (width = ∞ above the last pole),
@@ -109,10 +124,6 @@ fn mass_product(x: &DVector<f64>, total_inertia: f64, g: &[f64]) -> DVector<f64>
         y[i + 1] = g[i] * x[0] + x[i + 1];
     }
     y
-}
-
-fn stiffness_damping_of(beam: &Beam) -> f64 {
-    beam.stiffness_damping
 }
 
 impl FreeHub {
@@ -185,19 +196,38 @@ impl FreeHub {
                 yk /= norm;
             }
         }
-        // The friction and mass damping forces over (θ, q) are −B v, B = [[b, βgᵀ], [0, βI]].
-        let damping = (0..=n)
-            .map(|k| {
-                let y = shapes.column(k);
-                let yq = y.rows(1, n);
-                let gq: f64 = g.iter().zip(yq.iter()).map(|(a, b)| a * b).sum();
-                stiffness_damping_of(beam) * eigenvalues[k]
-                    + y[0] * (friction * y[0] + beam.mass_damping * gq)
-                    + beam.mass_damping * yq.norm_squared()
-            })
-            .collect();
+        // The damping over (θ, q) is αK_c + B, B = [[b, βgᵀ], [0, βI]] = βM_c + u e₀ᵀ with
+        // u = (b − βJ_t, −βg): the friction and the mass damping's moment, whose reaction is not
+        // on the shaft, both act through θ̇ alone. In the coupled modes (YᵀM_cY = I, YᵀK_cY = Λ)
+        // that is D = diag(αλ + β) + a rᵀ, a = Yᵀu, r = Yᵀe₀ (θ̇ = rᵀη̇): rank one off a
+        // diagonal.
+        let u = DVector::from_iterator(
+            n + 1,
+            std::iter::once(friction - beam.mass_damping * total_inertia)
+                .chain(g.iter().map(|x| -beam.mass_damping * x)),
+        );
+        let damping_load = shapes.transpose() * u;
+        let damping_diagonal = DVector::from_iterator(
+            n + 1,
+            eigenvalues
+                .iter()
+                .map(|l| beam.stiffness_damping * l + beam.mass_damping),
+        );
+        // Yᵀ diag(0, G) Y, the stiffening's part of the softening matrix (the rest,
+        // Yᵀ diag(0, I) Y, is in closed form: see `modal_carried`).
+        let stiffening = integrator.coupling().map(|gm| {
+            let yq = shapes.rows(1, n);
+            yq.transpose() * gm * yq
+        });
+        let theta_row = shapes.row(0).transpose();
+        let moment_load = integrator.modal_moment_load();
+        let moment_modal = shapes.rows(1, n).transpose() * DVector::from_column_slice(moment_load);
         FreeHub {
-            damping,
+            damping_diagonal,
+            damping_load,
+            stiffening,
+            theta_row,
+            moment_modal,
             total_inertia,
             friction,
             mass_damping: beam.mass_damping,
@@ -208,7 +238,7 @@ impl FreeHub {
             eigenvalues,
             shapes,
             max_substep: MAX_SUBSTEP,
-            props: Recent::new(16),
+            updates: Recent::new(16),
         }
     }
 
@@ -309,62 +339,64 @@ impl FreeHub {
         (h / self.max_substep * (1.0 - 1e-9)).ceil().max(1.0)
     }
 
+    /// The carried forcing in the coupled modes: the softening at the state's own θ̇ and the
+    /// damping the update does not hold.
+    fn modal_carried(
+        &self,
+        update: &SubstepUpdate,
+        eta: &DVector<f64>,
+        eta_dot: &DVector<f64>,
+    ) -> DVector<f64> {
+        let r = &self.theta_row;
+        let speed = r.dot(eta_dot);
+        // Yᵀ diag(0, I) Y = I − √J_t (r e₀ᵀ + e₀ rᵀ) + J_t r rᵀ (from YᵀM_cY = I and
+        // Y e₀/√J_t, the rigid mode): 0 on the rigid mode, η_k + J_t r_k Σ_{j≥1} r_j η_j on
+        // the others. The hub's row stays exactly 0: the softening exerts no torque.
+        let elastic_theta = r.rows(1, r.len() - 1).dot(&eta.rows(1, eta.len() - 1));
+        let mut soft = eta + r * (self.total_inertia * elastic_theta);
+        soft[0] = 0.0;
+        if let Some(s) = &self.stiffening {
+            soft -= s * eta;
+        }
+        soft * (speed * speed) + update.carried_damping(&self.damping_load, r, eta_dot)
+    }
+
     /// Advances `state` over h.
     pub fn advance(&mut self, state: &mut LinkState, h: f64, exc: &TorqueExcitation) {
         let substeps = self.substeps(h) as usize;
         let hs = h / substeps as f64;
-        let (eigenvalues, damping) = (&self.eigenvalues, &self.damping);
-        let props = self
-            .props
+        let update = self
+            .updates
             .get_or_insert_with(hs.to_bits(), || {
-                eigenvalues
-                    .iter()
-                    .zip(damping)
-                    .map(|(&l, &c)| Propagator::new(l, c, hs))
-                    .collect()
+                SubstepUpdate::new(
+                    &self.eigenvalues,
+                    &self.damping_diagonal,
+                    &self.damping_load,
+                    &self.theta_row,
+                    hs,
+                )
             })
             .clone();
-        let alpha = self.stiffness_damping;
-        // The carried forcing in modal coordinates: all of it, less the diagonal damping the
-        // propagators already hold.
-        let modal_carried = |eta: &DVector<f64>, eta_dot: &DVector<f64>| {
-            let (x, v) = (&self.shapes * eta, &self.shapes * eta_dot);
-            let mut c = self.shapes.transpose() * self.carried(&x, &v);
-            for k in 0..c.len() {
-                c[k] += (self.damping[k] - alpha * self.eigenvalues[k]) * eta_dot[k];
-            }
-            c
-        };
         let moment_rate = (exc.moment_end - exc.moment_start) / h;
+        let applied =
+            |torque: f64, moment: f64| &self.theta_row * torque + &self.moment_modal * moment;
         let (x, v) = Self::coordinates(state);
         let yt = self.shapes.transpose();
         // The state stays in the coupled modes over the whole step: one transformation each way.
         let mut eta = &yt * self.mass_times(&x);
         let mut eta_dot = &yt * self.mass_times(&v);
+        let f1 = applied(exc.torque_rate, moment_rate);
         for j in 0..substeps {
             let t = j as f64 * hs;
-            let f0 = self.applied(
+            let f0 = applied(
                 exc.torque + exc.torque_rate * t,
                 exc.moment_start + moment_rate * t,
             );
-            let f1 = self.applied(exc.torque_rate, moment_rate);
-            let run = |c0: &DVector<f64>, c1: &DVector<f64>| {
-                let g0 = &yt * &f0 + c0;
-                let g1 = &yt * &f1 + c1;
-                let mut e = DVector::zeros(eta.len());
-                let mut ed = DVector::zeros(eta.len());
-                for (k, p) in props.iter().enumerate() {
-                    let (a, b) = p.apply(eta[k], eta_dot[k], g0[k], g1[k]);
-                    e[k] = a;
-                    ed[k] = b;
-                }
-                (e, ed)
-            };
-            let c0 = modal_carried(&eta, &eta_dot);
-            let zero = DVector::zeros(c0.len());
-            let (ep, edp) = run(&c0, &zero);
-            let chord = (modal_carried(&ep, &edp) - &c0) / hs;
-            let (e1, ed1) = run(&c0, &chord);
+            let c0 = self.modal_carried(&update, &eta, &eta_dot);
+            let g0 = &f0 + &c0;
+            let (ep, edp) = update.apply(&eta, &eta_dot, &g0, &f1);
+            let chord = (self.modal_carried(&update, &ep, &edp) - &c0) / hs;
+            let (e1, ed1) = update.apply(&eta, &eta_dot, &g0, &(&f1 + chord));
             eta = e1;
             eta_dot = ed1;
         }

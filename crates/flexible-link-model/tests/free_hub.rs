@@ -4,9 +4,10 @@
 //! servo against the prescribed motion, step-cut independence, and rollback.
 
 use flexible_link_model::{
-    Beam, FlexibleLink, FreeHub, HubDrive, Inputs, Mesh, ModalIntegrator, Modes, Parameters,
-    Segment,
+    Beam, FlexibleLink, FreeHub, HubDrive, Inputs, LinkState, Mesh, ModalIntegrator, Modes,
+    Parameters, Segment, TorqueExcitation,
 };
+use nalgebra::{DMatrix, DVector};
 
 /// sin λ cosh λ − cos λ sinh λ + μλ³(1 + cos λ cosh λ), divided by (1 + μ) to keep it bounded.
 fn frequency_equation(l: f64, mu: f64) -> f64 {
@@ -33,20 +34,25 @@ fn lowest_root(mu: f64) -> f64 {
     0.5 * (a + b)
 }
 
+/// A uniform aluminium-like beam of 0.35 m in `elements` elements, with Rayleigh damping α, β.
+fn uniform_beam(elements: usize, refinement: usize, alpha: f64, beta: f64) -> Beam {
+    let segment = Segment {
+        length: 0.35,
+        bending_stiffness: 0.19,
+        mass_per_length: 0.052,
+        elements,
+    };
+    let mesh = Mesh::build(&[segment], None, refinement).unwrap();
+    Beam::assemble(&mesh, alpha, beta)
+}
+
 /// A uniform beam hinged at the hub (x = 0) with the hub's inertia μρSL³, 5·8 elements (r = 8
 /// of a 5-element preset): λ₁ of the coupled modes against the frequency equation to 1e-6, from
 /// the hinged-free limit μ = 0 (3.9266) to the clamped-free one μ → ∞ (1.8751).
 #[test]
 fn a_hinged_beam_on_a_hub_obeys_the_frequency_equation() {
-    let (length, ei, rho_s) = (0.35, 0.19, 0.052);
-    let segment = Segment {
-        length,
-        bending_stiffness: ei,
-        mass_per_length: rho_s,
-        elements: 5,
-    };
-    let mesh = Mesh::build(&[segment], None, 8).unwrap();
-    let beam = Beam::assemble(&mesh, 0.0, 0.0);
+    let (length, ei, rho_s): (f64, f64, f64) = (0.35, 0.19, 0.052);
+    let beam = uniform_beam(5, 8, 0.0, 0.0);
     let integrator = ModalIntegrator::new(&beam, Modes::at_rest(&beam), false, None);
     assert!((lowest_root(0.0) - 3.9266).abs() < 1e-4);
     assert!((lowest_root(1e9) - 1.8751).abs() < 1e-4);
@@ -158,32 +164,71 @@ fn peak(x: &[f64]) -> f64 {
     x.iter().fold(0.0, |m, v| m.max(v.abs()))
 }
 
-/// A torque held per 10 ms advanced in 10 ms steps and in 0.1 ms steps (friction and mass
-/// damping on, so the carried forcing works): the strains agree within 3e-6 of the peak. The
-/// measured 1.9e-6 is the bearing friction's: its part off the coupled modes' diagonal is carried
-/// by the predictor-corrector, second order in the substep (without friction 4e-7).
+/// A torque held per 10 ms advanced in 10 ms steps and in 0.1 ms steps: the strains agree
+/// within 1e-6 of the peak, with a strong bearing friction (b/J_t ≈ 16 /s) and mass damping
+/// on, and on a frictionless hub, which the torque's mean spins up to 6.5 rad/s. The update
+/// holds the friction's coupling exactly (measured 2.2e-8 with it); what is left is the
+/// softening θ̇²(I − G)q, carried as a forcing predicted and corrected per substep (4.0e-7
+/// without friction, third order in the substep).
 #[test]
 fn torque_mode_does_not_depend_on_how_the_steps_are_cut() {
-    let p = Parameters {
-        mass_damping: 0.3,
-        ..torque_params(2e-3, 0.05)
-    };
     let torque = |t: f64| {
         let held = (t / 0.01 + 1e-9).floor() * 0.01;
         0.2 * (20.0 * held).sin()
     };
-    let coarse = strain_run(&p, 1e-2, 100, torque);
-    let fine = strain_run(&p, 1e-4, 10_000, torque);
-    let worst = coarse
-        .iter()
-        .enumerate()
-        .map(|(k, c)| (c - fine[100 * k + 99]).abs())
-        .fold(0.0, f64::max);
+    for friction in [0.05, 0.0] {
+        let p = Parameters {
+            mass_damping: 0.3,
+            ..torque_params(2e-3, friction)
+        };
+        let coarse = strain_run(&p, 1e-2, 100, torque);
+        let fine = strain_run(&p, 1e-4, 10_000, torque);
+        let worst = coarse
+            .iter()
+            .enumerate()
+            .map(|(k, c)| (c - fine[100 * k + 99]).abs())
+            .fold(0.0, f64::max);
+        eprintln!(
+            "friction {friction}: step cut 10 ms vs 0.1 ms: {:e} of the peak",
+            worst / peak(&fine)
+        );
+        assert!(worst < 1e-6 * peak(&fine), "{:e}", worst / peak(&fine));
+    }
+}
+
+/// A hub turning at 5 rad/s with the drive torque balancing its friction and the link
+/// unbent turns on steadily: over 1 s of 10 ms steps θ = θ̇t and θ̇ holds to 1e-10 (the
+/// rounding of 4000 substeps; measured 1e-12) and the link stays unbent (the softening acts on a zero deflection, the friction's force on each mode
+/// cancels the torque's).
+#[test]
+fn a_hub_turning_against_its_friction_turns_steadily() {
+    let (speed, friction) = (5.0, 0.05);
+    let p = Parameters {
+        initial_speed: speed,
+        mass_damping: 0.3,
+        ..torque_params(2e-3, friction)
+    };
+    let mut link = FlexibleLink::new(&p).unwrap();
+    let inputs = Inputs {
+        drive_torque: friction * speed,
+        ..Inputs::default()
+    };
+    for _ in 0..100 {
+        link.advance(1e-2, &inputs).unwrap();
+    }
+    let s = link.state();
+    let bend =
+        s.q.iter()
+            .chain(&s.q_dot)
+            .fold(0.0_f64, |m, x| m.max(x.abs()));
     eprintln!(
-        "step cut 10 ms vs 0.1 ms: {:e} of the peak",
-        worst / peak(&fine)
+        "steady turn: θ − θ̇t = {:e}, θ̇ − θ̇₀ = {:e}, largest modal coordinate {bend:e}",
+        s.motor_angle - speed,
+        s.motor_speed - speed
     );
-    assert!(worst < 3e-6 * peak(&fine), "{:e}", worst / peak(&fine));
+    assert!((s.motor_angle - speed).abs() < 1e-10 * speed);
+    assert!((s.motor_speed - speed).abs() < 1e-10 * speed);
+    assert!(bend < 1e-12, "{bend:e}");
 }
 
 /// A state taken and put back gives the same step, bit for bit.
@@ -272,4 +317,114 @@ fn a_stiff_position_servo_reproduces_the_prescribed_strain() {
         servo.state().motor_angle
     );
     assert!(worst < 1e-2 * peak(&b), "{:e}", worst / peak(&b));
+}
+
+/// (θ, δ) of the linear coupled system over (0, t_end) from rest under the drive torque
+/// τ₀ + τ₁t, by classical RK4 with step `h` on the physical equations
+/// [[J_t, fᵀ], [f, M]] ẍ + [[b, βfᵀ], [0, αK + βM]] ẋ + diag(0, K) x = (τ, 0): no modes.
+fn rk4_physical(
+    beam: &Beam,
+    hub_inertia: f64,
+    friction: f64,
+    torque: (f64, f64),
+    t_end: f64,
+    h: f64,
+) -> DVector<f64> {
+    let n = beam.mass.nrows();
+    let (alpha, beta) = (beam.stiffness_damping, beam.mass_damping);
+    let f = &beam.rotation_load;
+    let mut mass = DMatrix::zeros(n + 1, n + 1);
+    let mut damping = DMatrix::zeros(n + 1, n + 1);
+    let mut stiffness = DMatrix::zeros(n + 1, n + 1);
+    mass[(0, 0)] = hub_inertia + beam.rigid_inertia;
+    damping[(0, 0)] = friction;
+    for i in 0..n {
+        mass[(0, i + 1)] = f[i];
+        mass[(i + 1, 0)] = f[i];
+        damping[(0, i + 1)] = beta * f[i];
+        for j in 0..n {
+            mass[(i + 1, j + 1)] = beam.mass[(i, j)];
+            damping[(i + 1, j + 1)] = alpha * beam.stiffness[(i, j)] + beta * beam.mass[(i, j)];
+            stiffness[(i + 1, j + 1)] = beam.stiffness[(i, j)];
+        }
+    }
+    let inverse = mass.try_inverse().unwrap();
+    let rate = |t: f64, x: &DVector<f64>, v: &DVector<f64>| {
+        let mut force = -(&damping * v) - &stiffness * x;
+        force[0] += torque.0 + torque.1 * t;
+        (v.clone(), &inverse * force)
+    };
+    let (mut x, mut v) = (DVector::zeros(n + 1), DVector::zeros(n + 1));
+    let steps = (t_end / h).round() as usize;
+    for k in 0..steps {
+        let t = k as f64 * h;
+        let (k1x, k1v) = rate(t, &x, &v);
+        let (k2x, k2v) = rate(
+            t + h / 2.0,
+            &(&x + &k1x * (h / 2.0)),
+            &(&v + &k1v * (h / 2.0)),
+        );
+        let (k3x, k3v) = rate(
+            t + h / 2.0,
+            &(&x + &k2x * (h / 2.0)),
+            &(&v + &k2v * (h / 2.0)),
+        );
+        let (k4x, k4v) = rate(t + h, &(&x + &k3x * h), &(&v + &k3v * h));
+        x += (k1x + k2x * 2.0 + k3x * 2.0 + k4x) * (h / 6.0);
+        v += (k1v + k2v * 2.0 + k3v * 2.0 + k4v) * (h / 6.0);
+    }
+    x
+}
+
+/// (θ, δ) after `steps` steps of h of the torque-driven hub from rest under τ₀ + τ₁t.
+fn free_hub_physical(
+    beam: &Beam,
+    hub_inertia: f64,
+    friction: f64,
+    torque: (f64, f64),
+    h: f64,
+    steps: usize,
+) -> DVector<f64> {
+    let integrator = ModalIntegrator::new(beam, Modes::at_rest(beam), false, None);
+    let mut hub = FreeHub::new(beam, &integrator, hub_inertia, friction);
+    let n = integrator.mode_count();
+    let mut state = LinkState {
+        motor_angle: 0.0,
+        motor_speed: 0.0,
+        q: vec![0.0; n],
+        q_dot: vec![0.0; n],
+    };
+    for k in 0..steps {
+        let excitation = TorqueExcitation {
+            torque: torque.0 + torque.1 * (k as f64 * h),
+            torque_rate: torque.1,
+            ..TorqueExcitation::default()
+        };
+        hub.advance(&mut state, h, &excitation);
+    }
+    DVector::from_iterator(
+        n + 1,
+        std::iter::once(state.motor_angle).chain(integrator.to_physical(&state.q)),
+    )
+}
+
+/// With θ̇ too small for the softening to count (θ̇²/ω₁² ≈ 1e-14), the coupled system is
+/// linear, and its update holds the bearing friction, the mass damping's moment and the
+/// stiffness damping exactly: one 50 ms step and 500 steps of 0.1 ms both agree with RK4 on
+/// the physical (θ, δ) equations (1 µs steps, no modes) within 1e-9 of the largest coordinate,
+/// and with each other within 1e-11. A scheme that carries the friction's coupling (as a
+/// forcing predicted and corrected per substep) misses both by orders of magnitude.
+#[test]
+fn the_linear_coupled_system_is_advanced_exactly() {
+    let beam = uniform_beam(5, 1, 2.5e-4, 0.3);
+    let (hub_inertia, friction, torque) = (2e-3, 0.05, (1e-6, -1e-5));
+    let truth = rk4_physical(&beam, hub_inertia, friction, torque, 0.05, 1e-6);
+    let one = free_hub_physical(&beam, hub_inertia, friction, torque, 0.05, 1);
+    let many = free_hub_physical(&beam, hub_inertia, friction, torque, 1e-4, 500);
+    let scale = truth.amax();
+    let rk4_gap = (&one - &truth).amax().max((&many - &truth).amax()) / scale;
+    let cut_gap = (&one - &many).amax() / scale;
+    eprintln!("linear coupled system: {rk4_gap:e} from RK4, {cut_gap:e} between the step cuts (of {scale:e})");
+    assert!(rk4_gap < 1e-9, "{rk4_gap:e}");
+    assert!(cut_gap < 1e-11, "{cut_gap:e}");
 }
