@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ServoMotor"
-  guid="{fbdba009-4a00-8208-778f-43c0c73ca4e4}"
+  guid="{fd4d6f9c-6cc6-9b6b-f7b5-bfd480da0d57}"
   description="Rigid-body position servo of the motor: motor_torque = J reference_acceleration + Kp (reference_angle - motor_angle) + Kd (reference_speed - motor_speed), clamped to [-torque_limit, torque_limit], with Kp = J wb^2 and Kd = 2 zeta J wb (wb = 2 pi bandwidth), sampled every sample_period and held between samples. A communication step must be a whole multiple of sample_period (it runs that many samples, the inputs held); any other step is refused with fmi2Error."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -73,7 +73,7 @@
       <Real unit="kg.m2" start="1.0605e-3" min="0"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="bandwidth" valueReference="7" description="Natural frequency wb/2pi of the rigid-body closed loop, well below the link's first mode; 2 pi bandwidth sample_period must stay below min(4 damping_ratio, 1/damping_ratio), where the sampled loop turns unstable" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bandwidth" valueReference="7" description="Natural frequency wb/2pi of the rigid-body closed loop, well below the link's first mode; 2 pi bandwidth sample_period must stay below min(4 damping_ratio, (high_frequency_inertia/inertia)/damping_ratio), where the sampled loop turns unstable (high_frequency_inertia = 0 counts as inertia)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="2" min="0"/>
     </ScalarVariable>
     <!-- 9 -->
@@ -95,6 +95,10 @@
     <!-- 13 -->
     <ScalarVariable name="derivative_gain" valueReference="12" description="Kd = 2 damping_ratio inertia (2 pi bandwidth)" causality="calculatedParameter" variability="fixed">
       <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="high_frequency_inertia" valueReference="13" description="Inertia J_N the motor's load presents to a torque alternating from sample to sample (the sampled loop's Nyquist frequency), between the load's instantaneous inertia and inertia; it bounds the bandwidth (see bandwidth). A hub carrying a flexible link presents far less than its rigid inertia: 2.88e-5 for Table I's link on a bare hub at sample_period = 0.001, which bounds a damping_ratio = 0.7 loop to 6.18 Hz (docs/MODEL.md, What a sampled servo drives). 0 (the default): the load is rigid at the sampling rate, J_N = inertia; at most inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0" min="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -145,7 +145,8 @@ pub enum ControlError {
     #[error(
         "bandwidth = {bandwidth} Hz with damping_ratio = {damping_ratio} makes the sampled loop \
          unstable at sample_period = {period} s: 2π·bandwidth·sample_period must stay below \
-         min(4·damping_ratio, 1/damping_ratio) = {limit}"
+         min(4·damping_ratio, (high_frequency_inertia/inertia)/damping_ratio) = {limit} \
+         (high_frequency_inertia/inertia = {inertia_ratio})"
     )]
     UnstableSampledLoop {
         /// The loop's bandwidth [Hz].
@@ -154,7 +155,9 @@ pub enum ControlError {
         damping_ratio: f64,
         /// The sample period [s].
         period: f64,
-        /// min(4ζ, 1/ζ), the bound on ωb·T.
+        /// J_N/J: the inertia the load presents at the sampling rate over the rigid one.
+        inertia_ratio: f64,
+        /// min(4ζ, (J_N/J)/ζ), the bound on ωb·T.
         limit: f64,
     },
     /// A communication step that is not a whole multiple of the sample period.

@@ -34,6 +34,22 @@
 //!
 //! A communication step of n samples holds its inputs over all n, so the loop then runs at the
 //! communication step's period: what is said above holds with T = n·sample_period.
+//!
+//! **What the servo drives.** The gains are J's, but a flexible load is J only for slow
+//! torques. Driven through a rigid J_x, the loop's characteristic polynomial is
+//! z² − (2 − p/2 − d)·z + 1 − d + p/2 with p = Kp·T²/J_x, d = Kd·T/J_x, stable (Jury) for
+//! d < 2 and p < 2d: with J_x = J/κ, ωb·T < 1/(κζ) and ωb·T < 4ζ. The first bound is the loop's
+//! crossing at z = −1, where the torque alternates from sample to sample; what matters there is
+//! the inertia J_N the load presents to such a torque, `high_frequency_inertia`. For a hub
+//! carrying a flexible link it lies between the instantaneous J − fᵀM⁻¹f (no elastic part
+//! moving yet) and J: the link's modes slower than the sampling lag behind the hub and do not
+//! count, the stiff ones (the clamp part's) follow it and do. So the check bounds ωb·T by
+//! min(4ζ, (J_N/J)/ζ), which is min(4ζ, 1/ζ) for a load rigid at the sampling rate (J_N = J,
+//! `high_frequency_inertia` = 0). The plant's physics crate computes J_N from its coupled
+//! modes (`FreeHub::sampled_inertia`, docs/MODEL.md, "What a sampled servo drives"); for Table
+//! I's link on a bare hub at T = 1 ms it is 2.88e-5 kg·m², 1/37 of J, which bounds a ζ = 0.7
+//! loop to 6.18 Hz: simulated on the torque-driven plant, 6.0 Hz settles and 6.2 Hz grows
+//! into a limit cycle at the torque limit. A 0.05 kg·m² rotor makes J_N nearly J again.
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -53,6 +69,11 @@ pub struct ServoParameters {
     pub torque_limit: f64,
     /// The sampling period T [s].
     pub sample_period: f64,
+    /// J_N, the inertia the motor's load presents to a torque alternating from sample to
+    /// sample (see the module docs, "What the servo drives"); 0 for a load rigid at the
+    /// sampling rate, whose J_N is J [kg·m²].
+    #[serde(default)]
+    pub high_frequency_inertia: f64,
 }
 
 impl Default for ServoParameters {
@@ -66,6 +87,7 @@ impl Default for ServoParameters {
             damping_ratio: 0.7,
             torque_limit: 0.5,
             sample_period: 1.0e-3,
+            high_frequency_inertia: 0.0,
         }
     }
 }
@@ -98,17 +120,42 @@ impl ServoParameters {
                 });
             }
         }
-        let z = self.damping_ratio;
-        let limit = (4.0 * z).min(1.0 / z);
+        let j_n = self.high_frequency_inertia;
+        if !(j_n.is_finite() && (0.0..=self.inertia).contains(&j_n)) {
+            return Err(ControlError::Invalid {
+                name: "high_frequency_inertia",
+                value: j_n,
+                reason: "must be finite, ≥ 0 (0: the rigid inertia) and at most inertia (a load \
+                         cannot present more than its rigid inertia)",
+            });
+        }
+        let limit = self.stability_limit();
         if 2.0 * PI * self.bandwidth * self.sample_period >= limit {
             return Err(ControlError::UnstableSampledLoop {
                 bandwidth: self.bandwidth,
-                damping_ratio: z,
+                damping_ratio: self.damping_ratio,
                 period: self.sample_period,
+                inertia_ratio: self.sampled_inertia() / self.inertia,
                 limit,
             });
         }
         Ok(())
+    }
+
+    /// J_N: `high_frequency_inertia`, or J for a load rigid at the sampling rate (0) [kg·m²].
+    pub fn sampled_inertia(&self) -> f64 {
+        if self.high_frequency_inertia > 0.0 {
+            self.high_frequency_inertia
+        } else {
+            self.inertia
+        }
+    }
+
+    /// The bound on ωb·T below which the sampled loop is stable: min(4ζ, (J_N/J)/ζ) (the
+    /// module docs derive it).
+    pub fn stability_limit(&self) -> f64 {
+        let z = self.damping_ratio;
+        (4.0 * z).min(self.sampled_inertia() / self.inertia / z)
     }
 
     /// ωb = 2π·bandwidth [rad/s].

@@ -35,6 +35,7 @@ fn servo(bandwidth: f64, damping_ratio: f64, period: f64, torque_limit: f64) -> 
         damping_ratio,
         torque_limit,
         sample_period: period,
+        high_frequency_inertia: 0.0,
     })
     .expect("a stable design")
 }
@@ -312,6 +313,19 @@ fn bad_parameters_and_inputs_are_refused_by_name() {
             let msg = Servo::new(&p).unwrap_err().to_string();
             assert!(msg.starts_with(&format!("{name} = {bad}")), "{msg}");
         }
+    }
+    // J_N may be 0 (the rigid J), never negative, non-finite or above J.
+    let j = ServoParameters::default().inertia;
+    for bad in [-1e-6, f64::NAN, f64::INFINITY, 1.01 * j] {
+        let p = ServoParameters {
+            high_frequency_inertia: bad,
+            ..ServoParameters::default()
+        };
+        let msg = Servo::new(&p).unwrap_err().to_string();
+        assert!(
+            msg.starts_with(&format!("high_frequency_inertia = {bad}")),
+            "{msg}"
+        );
     }
     let mut s = Servo::new(&ServoParameters::default()).unwrap();
     let good = ServoInputs::default();

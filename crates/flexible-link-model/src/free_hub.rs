@@ -260,6 +260,33 @@ impl FreeHub {
         s.amax()
     }
 
+    /// The inertia the hub presents to a drive torque held over samples of `period` [s], at
+    /// the sampled loop's Nyquist frequency (z = −1) [kg·m²] (docs/MODEL.md, section
+    /// Torque-driven hub, "What a sampled servo drives").
+    ///
+    /// A rigid inertia J answers a torque alternating from sample to sample with a speed
+    /// alternating by T/(2J) per unit torque. The coupled modes answer with
+    /// Σₖ rₖ² c(I + Φₖ)⁻¹Γₖ, Φₖ, Γₖ mode k's exact update over T and c its speed row
+    /// (tan(ωₖT/2)/ωₖ undamped, T/2 for the rigid mode); this is the J that would answer alike.
+    /// Modes far slower than the sampling count fully, as the rigid body does; modes far
+    /// faster (the clamp part against the hub) follow the hub and add their inertia to it, so
+    /// the result lies between J_t − |g|² and J_t, and for an unloaded hub far below J_t.
+    /// The friction's and the mass damping's coupling off the modes' diagonal is left out
+    /// (exact without them, the default).
+    pub fn sampled_inertia(&self, period: f64) -> f64 {
+        let r = &self.theta_row;
+        let mobility: f64 = (0..self.eigenvalues.len())
+            .map(|k| {
+                let d = self.damping_diagonal[k] + self.damping_load[k] * r[k];
+                let p = crate::propagator::Propagator::new(self.eigenvalues[k], d, period);
+                // c(I + Φ)⁻¹Γ for Φ = [[u, w], [−kw, ẇ]], Γ = (W₁, w), c = (0, 1).
+                let det = (1.0 + p.u) * (1.0 + p.w_dot) + p.k * p.w * p.w;
+                r[k] * r[k] * (p.k * p.w * p.w1 + (1.0 + p.u) * p.w) / det
+            })
+            .sum();
+        period / (2.0 * mobility)
+    }
+
     /// J_t = J_h + J [kg·m²].
     pub fn total_inertia(&self) -> f64 {
         self.total_inertia

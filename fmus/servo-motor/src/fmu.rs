@@ -98,6 +98,10 @@ pub const FIELDS: &[(u32, ServoField)] = &[
     (vr::TORQUE_LIMIT, Field::Real(|p| &mut p.torque_limit)),
     (vr::SAMPLE_PERIOD, Field::Real(|p| &mut p.sample_period)),
     (
+        vr::HIGH_FREQUENCY_INERTIA,
+        Field::Real(|p| &mut p.high_frequency_inertia),
+    ),
+    (
         vr::PROPORTIONAL_GAIN,
         Field::Calculated(|m, _| {
             gain("proportional_gain", m.params.proportional_gain(), &m.params)
@@ -112,7 +116,7 @@ pub const FIELDS: &[(u32, ServoField)] = &[
 impl Model for ServoFmu {
     const DESCRIPTION: Description = crate::description::DESCRIPTION;
     const STATE_MAGIC: [u8; 8] = *b"SRVOSTAT";
-    const STATE_FORMAT_VERSION: u32 = 1;
+    const STATE_FORMAT_VERSION: u32 = 2;
     const FIELDS: Fields<Self> = FIELDS;
     type Parameters = ServoParameters;
     type Inputs = ServoInputs;

@@ -1,7 +1,8 @@
 //! The servo's field table against its description, and the checks of its parameters that the
 //! description's bounds cannot make, through the exported functions: zero values and an
 //! unstable sampled design refused at fmi2ExitInitializationMode with every parameter named,
-//! the instance left in initialization mode so the values can be corrected. (A value outside
+//! the instance left in initialization mode so the values can be corrected (a design too fast
+//! for the load's high_frequency_inertia among them). (A value outside
 //! its declared range, refused at the set call, is the conformance suite's case for every FMU.)
 
 use fmi2_conformance::{in_process_functions, Fmu, Functions};
@@ -51,5 +52,20 @@ fn an_unstable_sampled_design_is_refused_naming_bandwidth_damping_and_period() {
             "unstable",
         ],
         &[(vr::SAMPLE_PERIOD, 1e-3), (vr::BANDWIDTH, 10.0)],
+    );
+}
+
+#[test]
+fn a_design_too_fast_for_the_high_frequency_inertia_is_refused_naming_it() {
+    // Table I's bare hub at 1 ms: J_N = 2.88e-5 kg·m² bounds a ζ = 0.7 loop to 6.18 Hz; the
+    // rigid check alone would pass 10 Hz, which limit-cycles on that hub.
+    new_instance("flexible").refused_then_corrected(
+        &[(vr::HIGH_FREQUENCY_INERTIA, 2.88e-5), (vr::BANDWIDTH, 10.0)],
+        &[
+            "bandwidth = 10 Hz",
+            "unstable",
+            "high_frequency_inertia/inertia",
+        ],
+        &[(vr::BANDWIDTH, 5.0)],
     );
 }
