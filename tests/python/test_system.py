@@ -181,10 +181,12 @@ def test_closed_loop_ssd_validates_and_has_its_file_s_components_and_links(close
 
 
 def test_servo_loop_binds_the_torque_mode_and_the_plant_s_inertia(tmp_path):
-    """The servo's J is the plant's own link_inertia, read from the plant FMU in torque mode."""
+    """The servo's J is the rigid body the motor turns, hub_inertia + link_inertia: the plant's
+    own link_inertia, read from the plant FMU in torque mode, on a hub the system fixes bare."""
     ssp = packed_system("FlexibleLinkServo")
     params = ssd_parameters(ssp)
     assert params["plant"]["hub_drive"] == 2
+    assert params["plant"]["hub_inertia"] == 0.0
     plant_fmu = ssp_resources(ssp, tmp_path) / "resources" / "FlexibleLinkPiezo.fmu"
     md = fmpy.read_model_description(str(plant_fmu))
     [vr] = [v.valueReference for v in md.modelVariables if v.name == "link_inertia"]
