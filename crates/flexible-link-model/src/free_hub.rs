@@ -29,6 +29,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::assembly::Beam;
 use super::integrator::{ModalIntegrator, MAX_SUBSTEP};
+use super::modes::Modes;
 use super::recent::Recent;
 use super::state::LinkState;
 
@@ -112,6 +113,33 @@ fn secular_root(j_e: f64, g2w2: &[f64], omega2: &[f64], lo: f64, width: f64) -> 
         }
     }
     lo + 0.5 * (a + b)
+}
+
+/// Natural frequencies [Hz] of a torque-driven hub's elastic modes, lowest first, on a hub of
+/// inertia `hub_inertia` [kg·m²] turning steadily at `motor_speed` [rad/s]: the coupled modes
+/// of [`FreeHub`] built on the beam's modes at that speed (stiffness K − θ̇²M, + θ̇²K_G with
+/// `stiffening`; the rigid rotation keeps none, so the secular equation holds as at rest).
+/// Empty when the eigen analysis overflows; all 0 once the speed has made a mode of the beam
+/// divergent, where the secular equation no longer separates the roots.
+pub fn coupled_frequencies_hz(
+    beam: &Beam,
+    hub_inertia: f64,
+    motor_speed: f64,
+    stiffening: bool,
+) -> Vec<f64> {
+    let Some(modes) = Modes::try_at_speed(beam, motor_speed, stiffening) else {
+        return Vec::new();
+    };
+    let n = modes.count();
+    if modes.eigenvalues.iter().any(|&l| l <= 0.0) {
+        return vec![0.0; n];
+    }
+    let integrator = ModalIntegrator::new(beam, modes, false, None);
+    let hub = FreeHub::new(beam, &integrator, hub_inertia, 0.0);
+    hub.eigenvalues()[1..]
+        .iter()
+        .map(|l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+        .collect()
 }
 
 /// M_c x for x = (θ, q), M_c = [[J_t, gᵀ], [g, I]].

@@ -241,8 +241,17 @@ impl FlexibleLink {
 
     /// Natural frequencies [Hz], lowest first, at hub speed `motor_speed` with the model's
     /// stiffening setting. Empty when the speed is so large that the eigen analysis overflows
-    /// (every mode is then divergent).
+    /// (every mode is then divergent). In torque mode they are the coupled hub and beam's
+    /// ([`crate::free_hub::coupled_frequencies_hz`]), not the clamped beam's.
     pub fn natural_frequencies(&self, motor_speed: f64) -> Vec<f64> {
+        if self.free_hub.is_some() {
+            return crate::free_hub::coupled_frequencies_hz(
+                &self.beam,
+                self.params.hub_inertia,
+                motor_speed,
+                self.params.geometric_stiffening,
+            );
+        }
         Modes::try_at_speed(&self.beam, motor_speed, self.params.geometric_stiffening)
             .map_or_else(Vec::new, |m| m.frequencies_hz)
     }

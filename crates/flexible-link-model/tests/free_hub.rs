@@ -428,3 +428,53 @@ fn the_linear_coupled_system_is_advanced_exactly() {
     assert!(rk4_gap < 1e-9, "{rk4_gap:e}");
     assert!(cut_gap < 1e-11, "{cut_gap:e}");
 }
+
+/// Torque mode's natural frequencies are the coupled hub and beam's, at rest and at a steady
+/// speed: against a second method, the dense generalised eigenproblem of the physical coupled
+/// matrices [[J_t, fᵀ], [f, M]] and diag(0, K − θ̇²M), to 1e-6 (modes 1 to 5, Model II, a bare
+/// hub and a 2e-3 kg·m² one); above the clamped beam's, since the hub turns back.
+#[test]
+fn torque_mode_natural_frequencies_are_the_coupled_system_s() {
+    for (hub_inertia, speed) in [(0.0, 0.0), (2e-3, 0.0), (2e-3, 20.0)] {
+        let p = Parameters {
+            initial_speed: speed,
+            ..torque_params(hub_inertia, 0.0)
+        };
+        let link = FlexibleLink::new(&p).unwrap();
+        let beam = link.beam();
+        let n = beam.mass.nrows();
+        let stiffness = beam.stiffness_at_speed(speed, false);
+        let (mut mass, mut coupled_k) =
+            (DMatrix::zeros(n + 1, n + 1), DMatrix::zeros(n + 1, n + 1));
+        mass[(0, 0)] = hub_inertia + beam.rigid_inertia;
+        for i in 0..n {
+            mass[(0, i + 1)] = beam.rotation_load[i];
+            mass[(i + 1, 0)] = beam.rotation_load[i];
+            for j in 0..n {
+                mass[(i + 1, j + 1)] = beam.mass[(i, j)];
+                coupled_k[(i + 1, j + 1)] = stiffness[(i, j)];
+            }
+        }
+        let dense = Modes::solve(&coupled_k, &mass);
+        let got = link.initial_natural_frequencies();
+        let clamped = Parameters {
+            initial_speed: speed,
+            ..Parameters::model_ii()
+        };
+        let clamped = FlexibleLink::new(&clamped)
+            .unwrap()
+            .initial_natural_frequencies();
+        for k in 0..5 {
+            // The dense solve's lowest root is the rigid rotation's (0 to rounding).
+            let want = dense.frequencies_hz[k + 1];
+            eprintln!(
+                "J_h = {hub_inertia}, θ̇ = {speed}: f{} = {:.6} Hz (dense {want:.6}, clamped {:.6})",
+                k + 1,
+                got[k],
+                clamped[k]
+            );
+            assert!((got[k] - want).abs() < 1e-6 * want, "{} vs {want}", got[k]);
+            assert!(got[k] > clamped[k]);
+        }
+    }
+}
