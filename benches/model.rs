@@ -39,6 +39,34 @@ fn model(refinement: usize) -> FlexibleLink {
     link
 }
 
+/// Steps of a link between resets to its ringing start: 0.5 s of simulated time, so that the
+/// free vibration never decays into subnormal numbers (after some 100 s it does, and a step
+/// then costs several times as much: a property of the arithmetic, not of the model).
+const RESET_EVERY: u64 = 500;
+
+/// Times `iters` calls of `step` on `link`, resetting its state every [`RESET_EVERY`] steps
+/// (the resets are not timed).
+fn timed_steps(
+    link: &mut FlexibleLink,
+    iters: u64,
+    mut step: impl FnMut(&mut FlexibleLink),
+) -> std::time::Duration {
+    let start = link.state().clone();
+    let mut total = std::time::Duration::ZERO;
+    let mut left = iters;
+    while left > 0 {
+        let batch = left.min(RESET_EVERY);
+        link.set_state(start.clone()).unwrap();
+        let t = std::time::Instant::now();
+        for _ in 0..batch {
+            step(link);
+        }
+        total += t.elapsed();
+        left -= batch;
+    }
+    total
+}
+
 fn steps(c: &mut Criterion) {
     for refinement in [1, 10] {
         let elements = 22 * refinement;
@@ -49,13 +77,15 @@ fn steps(c: &mut Criterion) {
             ..Inputs::default()
         };
         c.bench_function(&format!("step 1 ms, {elements} elements, steady"), |b| {
-            b.iter(|| {
-                link.advance(black_box(1e-3), &held).unwrap();
-                black_box(link.outputs(held.actuator_voltage).strain)
+            b.iter_custom(|iters| {
+                timed_steps(&mut link, iters, |link| {
+                    link.advance(black_box(1e-3), &held).unwrap();
+                    black_box(link.outputs(held.actuator_voltage).strain);
+                })
             })
         });
-        // Hub accelerating: θ̇² changes within the step, so it is cut into substeps whose
-        // propagators change with it.
+        // Hub accelerating: θ̇² changes within the step, which is then one fourth-order
+        // substep whose propagators change with θ̇².
         let mut link = model(refinement);
         let moving = Inputs {
             motor_acceleration: 1e-3,
@@ -65,9 +95,11 @@ fn steps(c: &mut Criterion) {
         c.bench_function(
             &format!("step 1 ms, {elements} elements, accelerating"),
             |b| {
-                b.iter(|| {
-                    link.advance(black_box(1e-3), &moving).unwrap();
-                    black_box(link.outputs(moving.actuator_voltage).strain)
+                b.iter_custom(|iters| {
+                    timed_steps(&mut link, iters, |link| {
+                        link.advance(black_box(1e-3), &moving).unwrap();
+                        black_box(link.outputs(moving.actuator_voltage).strain);
+                    })
                 })
             },
         );
@@ -88,10 +120,12 @@ fn steps(c: &mut Criterion) {
     c.bench_function(
         "step 1 ms from a nanosecond clock, 22 elements, accelerating",
         |b| {
-            b.iter(|| {
-                k = (k + 1) % sizes.len();
-                link.advance(black_box(sizes[k]), &moving).unwrap();
-                black_box(link.outputs(moving.actuator_voltage).strain)
+            b.iter_custom(|iters| {
+                timed_steps(&mut link, iters, |link| {
+                    k = (k + 1) % sizes.len();
+                    link.advance(black_box(sizes[k]), &moving).unwrap();
+                    black_box(link.outputs(moving.actuator_voltage).strain);
+                })
             })
         },
     );

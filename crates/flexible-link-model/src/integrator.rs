@@ -4,15 +4,20 @@
 //! In these coordinates M = I, K = diag(ω²), C = diag(αω² + β), and the rotation's softening
 //! −θ̇²M = −θ̇² I is diagonal too, so without stiffening the modes stay uncoupled. Over an interval
 //! with θ̈ and the actuator moment varying at most linearly, the update is exact when θ̇ is
-//! constant. While θ̇ changes, the interval is cut into substeps of at most `max_substep` (to
-//! within 1e-9 relative, so that a step a few ulps long keeps its count), each
-//! with θ̇² frozen at its mean over the substep (a second-order, unconditionally stable scheme).
-//! A substep's propagators differ from the resting beam's only by the stiffness shift
-//! δ = −θ̇² (+ θ̇²G), tiny against 1/h² (|δ|h² ≈ 1e-5 at 12 rad/s and 0.25 ms), so they come from
-//! per-mode quartic fits in δ ([`PropagatorFit`], built once per substep length) instead of
-//! fresh exponentials, sines and cosines.
-//! Geometric stiffening adds θ̇² G, G = Φᵀ K_G Φ: its diagonal enters the exact update, its
-//! off-diagonal coupling is carried as a forcing, predicted and corrected once per substep.
+//! constant. While θ̇ changes, the interval is cut into equal substeps (to within 1e-9
+//! relative, so that a step a few ulps long keeps its count):
+//! - uncoupled modes: substeps of at most `max_substep` (1 ms), each one update of the
+//!   fourth-order commutator-free Magnus scheme, linearised in θ̇²'s change over the substep
+//!   (`integrator/magnus.rs`);
+//! - with geometric stiffening: substeps of at most `max_coupled_substep` (0.25 ms), each with
+//!   θ̇² frozen at its mean over the substep (second order). Stiffening adds θ̇² G,
+//!   G = Φᵀ K_G Φ: its diagonal enters the exact update, its off-diagonal coupling is carried as
+//!   a forcing, predicted and corrected once per substep.
+//!
+//! Both are unconditionally stable. A substep's propagators differ from the resting beam's only
+//! by the stiffness shift δ = −θ̇² (+ θ̇²G), tiny against 1/h² (|δ|h² ≈ 1.6e-4 at 12.6 rad/s and
+//! 1 ms), so they come from per-mode quartic fits in δ ([`PropagatorFit`], built once per
+//! substep length) instead of fresh exponentials, sines and cosines.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -22,7 +27,12 @@ use super::propagator::{Propagator, PropagatorFit};
 use super::recent::Recent;
 use super::state::LinkState;
 
+mod magnus;
 mod rates;
+mod step_key;
+
+use magnus::{Substep, SubstepTable};
+use step_key::Remainder;
 
 /// The excitation over one interval [0, h].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -37,8 +47,13 @@ pub struct Excitation {
     pub moment_end: f64,
 }
 
-/// The default longest substep while the hub speed changes [s].
+/// The default longest substep while the hub speed changes and the modes are coupled by the
+/// geometric stiffening [s] (the frozen-mean substep, second order).
 pub const MAX_SUBSTEP: f64 = 2.5e-4;
+
+/// The default longest substep while the hub speed changes and the modes are uncoupled [s]
+/// (the fourth-order substep of `integrator/magnus.rs`).
+pub const MAX_MAGNUS_SUBSTEP: f64 = 1e-3;
 
 /// The relative excess of h over a multiple of the substep that does not add a substep. A
 /// master's h = t₊ − t differs from the step it means by a few ulps of t, 2.4e-12 of a 1 ms
@@ -70,8 +85,10 @@ pub struct ModalIntegrator {
     coupling: Option<DMatrix<f64>>,
     /// G's diagonal (zeros without stiffening): mode i's stiffness is ω² + θ̇²(Gᵢᵢ − 1).
     coupling_diagonal: Vec<f64>,
-    /// The longest substep while the hub speed changes [s].
+    /// The longest substep while the hub speed changes, modes uncoupled [s].
     pub max_substep: f64,
+    /// The longest substep while the stiffening couples the modes [s].
+    pub max_coupled_substep: f64,
     /// Propagators of the last (substep, mean θ̇²) used, and that key.
     props: Vec<Propagator>,
     props_key: Option<(u64, u64)>,
@@ -80,6 +97,14 @@ pub struct ModalIntegrator {
     /// Per mode, the propagators' fit in the stiffness shift, for the last few substep
     /// lengths (by their bits).
     fits: Recent<u64, Vec<PropagatorFit>>,
+    /// The uncoupled varying substep's fits and corrections, for the last few substep lengths.
+    tables: Recent<u64, SubstepTable>,
+    /// Scratch for that substep's coefficients, so a step allocates nothing.
+    scratch: Vec<f64>,
+    /// The last step length's bits and its key (see `integrator/step_key.rs`).
+    last_key: (u64, f64),
+    /// Per mode c + ω (ascending): how fast it changes over a remainder step [1/s].
+    resolution: Vec<f64>,
     /// Scratch for the modal forcing g₀ + g₁τ, so a step allocates nothing.
     g0: Vec<f64>,
     g1: Vec<f64>,
@@ -97,7 +122,7 @@ impl ModalIntegrator {
         let project = |v: &DVector<f64>| (phi.transpose() * v).iter().copied().collect();
         let omega2: Vec<f64> = modes.eigenvalues.iter().copied().collect();
         let n = omega2.len();
-        let damping = omega2
+        let damping: Vec<f64> = omega2
             .iter()
             .map(|w2| beam.stiffness_damping * w2 + beam.mass_damping)
             .collect();
@@ -105,6 +130,11 @@ impl ModalIntegrator {
             Some(b) => project(b),
             None => vec![0.0; n],
         };
+        let resolution = omega2
+            .iter()
+            .zip(&damping)
+            .map(|(w2, c): (&f64, &f64)| c + w2.max(0.0).sqrt())
+            .collect();
         let coupling = stiffening.then(|| phi.transpose() * &beam.geometric_stiffness * &phi);
         let coupling_diagonal = match &coupling {
             Some(g) => g.diagonal().iter().copied().collect(),
@@ -118,11 +148,16 @@ impl ModalIntegrator {
             shapes: phi,
             omega2,
             damping,
-            max_substep: MAX_SUBSTEP,
+            max_substep: MAX_MAGNUS_SUBSTEP,
+            max_coupled_substep: MAX_SUBSTEP,
             props: Vec::new(),
             props_key: None,
             steady: Recent::new(RECENT_KEYS),
             fits: Recent::new(RECENT_KEYS),
+            tables: Recent::new(RECENT_KEYS),
+            scratch: Vec::new(),
+            last_key: (0.0_f64.to_bits(), 0.0),
+            resolution,
             g0: vec![0.0; n],
             g1: vec![0.0; n],
         }
@@ -239,34 +274,63 @@ impl ModalIntegrator {
         self.props_key = None;
     }
 
+    /// The longest substep while the hub speed changes: `max_coupled_substep` with
+    /// stiffening, `max_substep` without [s].
+    pub fn longest_substep(&self) -> f64 {
+        if self.coupling.is_some() {
+            self.max_coupled_substep
+        } else {
+            self.max_substep
+        }
+    }
+
     /// How many substeps [`ModalIntegrator::advance`] takes for this step (as f64, so an
     /// absurd h shows as such instead of saturating).
     pub fn substeps(&self, state: &LinkState, h: f64, exc: &Excitation) -> f64 {
         let varying = exc.motor_acceleration != 0.0 || exc.motor_acceleration_rate != 0.0;
         let coupled = self.coupling.is_some() && (state.motor_speed != 0.0 || varying);
         if varying || coupled {
+            let longest = self.longest_substep();
             // A step a few ulps longer than a multiple of the substep (a master that passes
             // h = t₊ − t as a difference of doubles, as libcosim does) keeps that many
             // substeps instead of taking one more.
-            (h / self.max_substep * (1.0 - SUBSTEP_SLACK))
-                .ceil()
-                .max(1.0)
+            (h / longest * (1.0 - SUBSTEP_SLACK)).ceil().max(1.0)
         } else {
             1.0
         }
     }
 
-    /// Advances `state` over h (θ, θ̇ exactly; the modes as described above).
+    /// Advances `state` over h (θ, θ̇ exactly; the modes as described in the module docs).
     pub fn advance(&mut self, state: &mut LinkState, h: f64, exc: &Excitation) {
         let (a0, a1) = (exc.motor_acceleration, exc.motor_acceleration_rate);
         let (theta0, speed0) = (state.motor_angle, state.motor_speed);
         let speed = |t: f64| speed0 + a0 * t + 0.5 * a1 * t * t;
         let varying = a0 != 0.0 || a1 != 0.0;
-        let substeps = self.substeps(state, h, exc) as usize;
-        let hs = h / substeps as f64;
+        // The uncoupled modes advance over h's key, then over the remainder (if any); the
+        // coupled path keys its propagators by h itself.
+        let span = if self.coupling.is_none() {
+            self.step_key(h)
+        } else {
+            h
+        };
+        let substeps = self.substeps(state, span, exc) as usize;
+        let hs = span / substeps as f64;
         let moment_rate = (exc.moment_end - exc.moment_start) / h;
         for j in 0..substeps {
             let t = j as f64 * hs;
+            if varying && self.coupling.is_none() {
+                let substep = Substep {
+                    h: hs,
+                    start: t,
+                    speed0,
+                    accel0: a0,
+                    accel_rate: a1,
+                    moment: exc.moment_start + moment_rate * t,
+                    moment_rate,
+                };
+                self.magnus_substep(state, &substep);
+                continue;
+            }
             let mean_speed2 = if varying {
                 GAUSS_3
                     .iter()
@@ -301,6 +365,48 @@ impl ModalIntegrator {
         }
         state.motor_angle = theta0 + speed0 * h + 0.5 * a0 * h * h + a1 * h * h * h / 6.0;
         state.motor_speed = speed(h);
+        if span != h {
+            let remainder = Remainder {
+                dh: h - span,
+                accel: a0 + a1 * span,
+                accel_rate: a1,
+                moment: exc.moment_start + moment_rate * span,
+                moment_rate,
+            };
+            self.remainder(state, &remainder);
+        }
+    }
+
+    /// Computes now what steps of h from a hub turning at `motor_speed` will need: the
+    /// propagators of a steady hub and the fits of an accelerating one, so that the first such
+    /// step costs no more than the next. Changes no result (the caches hold values that depend
+    /// on their keys alone); an h no step could take is ignored.
+    pub fn prepare(&mut self, h: f64, motor_speed: f64) {
+        if !(h.is_finite() && h > 0.0 && motor_speed.is_finite()) {
+            return;
+        }
+        let span = if self.coupling.is_none() {
+            self.step_key(h)
+        } else {
+            h
+        };
+        let substeps = (span / self.longest_substep() * (1.0 - SUBSTEP_SLACK))
+            .ceil()
+            .max(1.0);
+        if substeps > 1e6 {
+            return;
+        }
+        let hs = span / substeps;
+        let speed2 = motor_speed * motor_speed;
+        if self.coupling.is_none() {
+            let (omega2, damping) = (&self.omega2, &self.damping);
+            self.tables
+                .get_or_insert_with(hs.to_bits(), || SubstepTable::new(omega2, damping, hs));
+            self.refresh(span, speed2);
+        } else {
+            self.shift(hs, 0.0);
+            self.refresh(if speed2 != 0.0 { hs } else { span }, speed2);
+        }
     }
 
     /// A substep with the off-diagonal stiffening θ̇²G q carried as a forcing: predicted with

@@ -405,6 +405,14 @@ impl FlexibleLink {
         self.integrator.to_physical(&self.state.q)
     }
 
+    /// Computes now what steps of `h` seconds will need (the integrator's propagators for them),
+    /// so that the first step of a run costs what the others do. Changes no result.
+    pub fn prepare(&mut self, h: f64) {
+        if self.free_hub.is_none() {
+            self.integrator.prepare(h, self.state.motor_speed);
+        }
+    }
+
     /// Advances the state over `h` seconds with the given inputs. On error the state is unchanged.
     pub fn advance(&mut self, h: f64, inputs: &Inputs) -> Result<(), StepError> {
         if !(h.is_finite() && h > 0.0) {
@@ -433,7 +441,7 @@ impl FlexibleLink {
             Some(hub) => (hub.substeps(h), hub.max_substep),
             None => (
                 self.integrator.substeps(&self.state, h, &excitation),
-                self.integrator.max_substep,
+                self.integrator.longest_substep(),
             ),
         };
         if substeps > MAX_SUBSTEPS as f64 {

@@ -57,7 +57,7 @@ impl Propagator {
 /// s² + cs + k by δ/(2√|c²/4 − k|), which over h is Δ/(2√|c²/4 − k| h), small unless the mode
 /// is near critical damping. A quartic through the nodes 0, ±η, ±2η is then within ≈ η⁵ of the
 /// coefficient for |Δ| ≤ η, and rounding in the node values adds at most ≈ 1e-16 · |Δ|/η.
-const FIT_NODE_SPACING: f64 = 1e-3;
+pub(crate) const FIT_NODE_SPACING: f64 = 1e-3;
 
 /// [`Propagator`]s of one mode for stiffness k₀ + δ over one interval h, for shifts δ the
 /// caller names one interval at a time: a quartic in Δ = δh² through exact propagators, a few
@@ -121,6 +121,12 @@ impl PropagatorFit {
     /// Whether shifts δ with |δ|h² ≤ η come from the fit (false: always exact).
     pub fn is_fitted(&self) -> bool {
         self.quartics.is_some()
+    }
+
+    /// Per coefficient (u, w, ẇ, W₁, W₂), the quartic in x = δh²/η, constant first, that
+    /// [`PropagatorFit::at`] evaluates for |x| ≤ 1; `None` when the mode is always exact.
+    pub fn quartics(&self) -> Option<&[[f64; 5]; 5]> {
+        self.quartics.as_ref()
     }
 
     /// The propagator for stiffness k₀ + δ.
