@@ -12,6 +12,11 @@ use crate::fields::FIELDS;
 use crate::model::{FlexibleLink, Inputs, LinkState, Outputs, StepError, SOFTENING_MARGIN};
 pub use crate::params::PlantParameters;
 
+/// The step size whose propagators are computed at fmi2ExitInitializationMode: the
+/// description's DefaultExperiment stepSize, the step a master takes unless told otherwise
+/// (fmpy's default output interval).
+const PREPARED_STEP: f64 = 1e-3;
+
 /// The plant FMU's model.
 #[derive(Default)]
 pub struct Plant {
@@ -192,7 +197,8 @@ impl Model for Plant {
     }
 
     fn exit_initialization(&mut self, ctx: &Context) -> Outcome {
-        self.link(ctx)?;
+        // The first step of the default size then costs what the others do.
+        self.link(ctx)?.prepare(PREPARED_STEP);
         self.check_exchange(ctx)
     }
 
@@ -339,4 +345,17 @@ fn restore_link(link: &mut Option<FlexibleLink>, s: &PlantSnapshot) -> Outcome<b
         .map_err(|e| refused(e.to_string()))?;
     *link = Some(fresh);
     Ok(false)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_prepared_step_is_the_default_experiments() {
+        let description = include_str!("../modelDescription.xml");
+        let step = format!("stepSize=\"{}\"", super::PREPARED_STEP);
+        assert!(
+            description.contains(&step),
+            "{step} not in modelDescription.xml"
+        );
+    }
 }

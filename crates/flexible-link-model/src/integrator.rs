@@ -105,6 +105,8 @@ pub struct ModalIntegrator {
     last_key: (u64, f64),
     /// Per mode c + ω (ascending): how fast it changes over a remainder step [1/s].
     resolution: Vec<f64>,
+    /// θ̇² below which every mode's stiffness ω² + θ̇²(Gᵢᵢ − 1) rounds to ω² [rad²/s²].
+    negligible_speed2: f64,
     /// Scratch for the modal forcing g₀ + g₁τ, so a step allocates nothing.
     g0: Vec<f64>,
     g1: Vec<f64>,
@@ -140,6 +142,17 @@ impl ModalIntegrator {
             Some(g) => g.diagonal().iter().copied().collect(),
             None => vec![0.0; n],
         };
+        // A quarter of an ulp of ωᵢ² over |Gᵢᵢ − 1|, the smallest over the modes: a shift
+        // below it rounds away (below half an ulp) in every mode.
+        let negligible_speed2 = omega2
+            .iter()
+            .zip(&coupling_diagonal)
+            .map(|(w2, g): (&f64, &f64)| {
+                let w2 = w2.abs();
+                let ulp = f64::from_bits(w2.to_bits() + 1) - w2;
+                0.25 * ulp / (g - 1.0).abs()
+            })
+            .fold(f64::INFINITY, f64::min);
         ModalIntegrator {
             rotation_load: project(&beam.rotation_load),
             moment_load,
@@ -158,6 +171,7 @@ impl ModalIntegrator {
             scratch: Vec::new(),
             last_key: (0.0_f64.to_bits(), 0.0),
             resolution,
+            negligible_speed2,
             g0: vec![0.0; n],
             g1: vec![0.0; n],
         }
@@ -237,6 +251,14 @@ impl ModalIntegrator {
 
     /// Makes `self.props` the propagators for (substep, mean θ̇²); a steady step reuses them.
     fn refresh(&mut self, h: f64, mean_speed2: f64) {
+        // A θ̇² that moves no mode's stiffness off its resting value (the residual speed of a
+        // move that has ended, ~1e-15 rad/s) gives the resting propagators bit for bit: keyed
+        // as zero, it finds them instead of computing them again.
+        let mean_speed2 = if mean_speed2.abs() < self.negligible_speed2 {
+            0.0
+        } else {
+            mean_speed2
+        };
         let key = (h.to_bits(), mean_speed2.to_bits());
         if self.props_key == Some(key) {
             return;
@@ -309,7 +331,14 @@ impl ModalIntegrator {
         // The uncoupled modes advance over h's key, then over the remainder (if any); the
         // coupled path keys its propagators by h itself.
         let span = if self.coupling.is_none() {
-            self.step_key(h)
+            let new_length = self.last_key.0 != h.to_bits();
+            let span = self.step_key(h);
+            if new_length {
+                // The first step of a length computes what any step of it needs (both cheap
+                // look-ups when cached), so no later step does.
+                self.prepare_uncoupled(span, 0.0);
+            }
+            span
         } else {
             h
         };
@@ -399,14 +428,27 @@ impl ModalIntegrator {
         let hs = span / substeps;
         let speed2 = motor_speed * motor_speed;
         if self.coupling.is_none() {
-            let (omega2, damping) = (&self.omega2, &self.damping);
-            self.tables
-                .get_or_insert_with(hs.to_bits(), || SubstepTable::new(omega2, damping, hs));
-            self.refresh(span, speed2);
+            self.prepare_uncoupled(span, speed2);
         } else {
             self.shift(hs, 0.0);
             self.refresh(if speed2 != 0.0 { hs } else { span }, speed2);
         }
+    }
+
+    /// Without stiffening: the substep table of an accelerating step over `span` (a key) and
+    /// the propagators of a steady one at θ̇² = `speed2`.
+    fn prepare_uncoupled(&mut self, span: f64, speed2: f64) {
+        let substeps = (span / self.max_substep * (1.0 - SUBSTEP_SLACK))
+            .ceil()
+            .max(1.0);
+        if substeps > 1e6 {
+            return;
+        }
+        let hs = span / substeps;
+        let (omega2, damping) = (&self.omega2, &self.damping);
+        self.tables
+            .get_or_insert_with(hs.to_bits(), || SubstepTable::new(omega2, damping, hs));
+        self.refresh(span, speed2);
     }
 
     /// A substep with the off-diagonal stiffening θ̇²G q carried as a forcing: predicted with
