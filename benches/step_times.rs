@@ -95,7 +95,7 @@ fn report(name: &str, params: &Parameters, repeats: usize, prepare: bool) {
 
 fn main() {
     // `cargo bench` passes --bench; a filter argument is not supported.
-    for (refinement, repeats) in [(1, 7), (20, 3)] {
+    for (refinement, repeats) in [(1, 7), (20, 5)] {
         let params = Parameters {
             mesh_refinement: refinement,
             ..Parameters::model_ii()
