@@ -4,8 +4,10 @@
 //! that passes h = t₊ − t as a difference of doubles (libcosim does: its time is an integer
 //! count of nanoseconds) hands out a dozen step sizes that differ in their last bits, in no
 //! particular order: over 30 s of 1 ms steps, 14 distinct values and a change on two steps in
-//! three. Keeping the last few keys' values turns those changes into look-ups. A value depends
-//! on its key alone, so what the cache holds never changes a result.
+//! three. Keeping the last few keys' values turns those changes into look-ups (with stiffening;
+//! without it the integrator first rounds the step to one key, `integrator/step_key.rs`, and
+//! the cache holds the few step lengths a run uses). A value depends on its key alone, so what
+//! the cache holds never changes a result.
 
 /// At most `capacity` (key, value) pairs, the most recently used first.
 #[derive(Clone, Debug)]
