@@ -123,16 +123,39 @@ fn the_plants_fmi3_description_has_the_fmi2_variables_one_by_one() {
     compare(&fmi2, &fmi3, &[("natural_frequency", 20, 5)]);
     // The modal states stay scalars: they are the Model Exchange states.
     assert!(fmi3.variable_named("modal_displacement[1]").is_some());
-    // Dependencies on natural_frequency's elements name the array once; the strain's on the
-    // modal displacements name their value references.
+    // Dependencies on natural_frequency's elements name the array once; the strain's (on the
+    // inputs and the modal displacements) name the value references of the variables the
+    // FMI 2.0 indices (1-based, into ModelVariables) point at.
     let strain = fmi3
         .structure
         .iter()
         .find(|u| u.kind == "Output" && u.reference == "10")
         .unwrap();
+    let strain_index = fmi2
+        .variables
+        .iter()
+        .position(|v| v.value_reference == 10)
+        .map(|i| (i + 1).to_string())
+        .unwrap();
+    let fmi2_strain = fmi2
+        .structure
+        .iter()
+        .find(|u| u.kind == "Outputs" && u.reference == strain_index)
+        .unwrap();
+    let expected: Vec<String> = fmi2_strain
+        .dependencies
+        .as_deref()
+        .unwrap()
+        .split_whitespace()
+        .map(|i| {
+            let i: usize = i.parse().unwrap();
+            fmi2.variables[i - 1].value_reference.to_string()
+        })
+        .collect();
+    assert!(expected.contains(&"1001".to_string()), "{expected:?}");
     assert_eq!(
         strain.dependencies.as_deref(),
-        Some("1001 1002 1003 1004 1005 1006 1007 1008 1009 1010")
+        Some(expected.join(" ").as_str())
     );
     let nf: Vec<_> = fmi3
         .structure
