@@ -3,11 +3,13 @@
 //! Its outputs at the FMU's time t are θ(t), θ̇(t) and the mean of θ̈ over
 //! [t, t + communication_step]: a fixed-step master (libcosim and the like) reads the outputs at
 //! t and then steps every FMU from t to t + h, so with communication_step = h the plant holds
-//! exactly the mean θ̈ of the step it is taking and reaches θ̇(t + h) exactly. The profile has
-//! no state but time, which the glue keeps.
+//! exactly the mean θ̈ of the step it is taking and reaches θ̇(t + h) exactly. In
+//! Co-Simulation the profile has no state but time, which the glue keeps.
 //!
 //! In Model Exchange motor_acceleration is θ̈(t) itself (the master integrates), and the
-//! profile's corners are time events ([`exchange`]).
+//! profile's corners are time events ([`exchange`]); its one discrete state, the time of the
+//! last event handled, makes θ̈ at a corner the value after the jump once the event there is
+//! done.
 //!
 //! The glue gets and sets every variable through [`FIELDS`], checked against the description
 //! (declared min/max included); [`MotionParameters::build`] makes the checks that involve
@@ -86,10 +88,24 @@ pub struct MotionOutputs {
     pub motor_angle: f64,
 }
 
+/// The model's part of an FMU state: the parameters as set and the discrete state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MotionState {
+    /// The parameters.
+    pub params: MotionParameters,
+    /// The time of the last event handled by fmi2NewDiscreteStates (Model Exchange only;
+    /// `None` before the first and always in Co-Simulation) [s].
+    pub handled_event: Option<f64>,
+}
+
 /// The FMU instance's model.
 #[derive(Clone, Debug, Default)]
 pub struct MotionFmu {
     params: MotionParameters,
+    /// The discrete state of Model Exchange: when the last event was handled, so that θ̈ at a
+    /// corner is the left limit until the event there and the value after the jump from it
+    /// on (the same instant in continuous-time mode on both sides of the event).
+    handled_event: Option<f64>,
     /// The profile has no inputs: the glue's view of them is this empty value.
     inputs: (),
     profile: Option<Profile>,
@@ -134,12 +150,13 @@ impl MotionFmu {
 impl Model for MotionFmu {
     const DESCRIPTION: Description = crate::description::DESCRIPTION;
     const STATE_MAGIC: [u8; 8] = *b"MOTNSTAT";
-    const STATE_FORMAT_VERSION: u32 = 1;
+    /// Version 2 added the time of the last handled event to the parameters of version 1.
+    const STATE_FORMAT_VERSION: u32 = 2;
     const FIELDS: Fields<Self> = FIELDS;
     type Parameters = MotionParameters;
     type Inputs = ();
     type Outputs = MotionOutputs;
-    type Snapshot = MotionParameters;
+    type Snapshot = MotionState;
 
     fn parameters(&mut self) -> &mut MotionParameters {
         &mut self.params
@@ -156,9 +173,10 @@ impl Model for MotionFmu {
             Interface::CoSimulation => {
                 profile.average_acceleration(t, self.params.communication_step)
             }
-            // Between events the value before a jump; at the event the value after it.
+            // At a corner, the value before the jump until its event is handled, the value
+            // after it from then on; in event mode the value after it.
             Interface::ModelExchange if ctx.phase() == fmi2_export::Phase::ContinuousTimeMode => {
-                exchange::acceleration_before_events(&profile, t)
+                exchange::acceleration_in_continuous_time(&profile, t, self.handled_event)
             }
             Interface::ModelExchange => profile.acceleration_at(t),
         };
@@ -193,17 +211,21 @@ impl Model for MotionFmu {
         Ok(())
     }
 
-    fn snapshot(&self, _: &Context) -> MotionParameters {
-        self.params.clone()
+    fn snapshot(&self, _: &Context) -> MotionState {
+        MotionState {
+            params: self.params.clone(),
+            handled_event: self.handled_event,
+        }
     }
 
-    fn restore(&mut self, _: &Context, s: &Snapshot<MotionParameters>) -> Outcome {
+    fn restore(&mut self, _: &Context, s: &Snapshot<MotionState>) -> Outcome {
         let profile = match s.phase {
             fmi2_export::Phase::Instantiated | fmi2_export::Phase::InitializationMode => None,
-            _ => Some(s.model.build().or_else(refuse)?),
+            _ => Some(s.params.build().or_else(refuse)?),
         };
         *self = MotionFmu {
-            params: s.model.clone(),
+            params: s.params.clone(),
+            handled_event: s.handled_event,
             inputs: (),
             profile,
             warned: false,
@@ -211,19 +233,36 @@ impl Model for MotionFmu {
         Ok(())
     }
 
-    /// No discrete state: the update only announces the next corner.
+    /// The event at `ctx.time()` is handled: θ̈ there is the value after the jump from now on
+    /// (at a corner; elsewhere the closed form is continuous and nothing changes). The update
+    /// announces the next corner. Repeated at the same time it changes nothing, so one update
+    /// ends the event iteration.
     fn update_discrete_states(&mut self, ctx: &Context) -> Outcome<EventUpdate> {
+        let next_time_event = exchange::next_corner(&self.profile()?, ctx.time());
+        self.handled_event = Some(ctx.time());
         Ok(EventUpdate {
-            next_time_event: exchange::next_corner(&self.profile()?, ctx.time()),
+            next_time_event,
             ..EventUpdate::default()
         })
     }
 
-    fn check_snapshot(s: &Snapshot<MotionParameters>) -> Outcome {
-        match s.phase {
-            fmi2_export::Phase::Instantiated | fmi2_export::Phase::InitializationMode => Ok(()),
+    fn check_snapshot(s: &Snapshot<MotionState>) -> Outcome {
+        match (s.phase, s.handled_event) {
+            (_, Some(t)) if !t.is_finite() => refuse(format!(
+                "state: the last handled event time {t} is not finite"
+            )),
+            (
+                fmi2_export::Phase::Instantiated | fmi2_export::Phase::InitializationMode,
+                Some(t),
+            ) => refuse(format!(
+                "state: an event handled at {t} before initialization ended (phase {:?})",
+                s.phase
+            )),
+            (fmi2_export::Phase::Instantiated | fmi2_export::Phase::InitializationMode, None) => {
+                Ok(())
+            }
             _ => s
-                .model
+                .params
                 .build()
                 .map(|_| ())
                 .or_else(|e| refuse(format!("state: {e}"))),

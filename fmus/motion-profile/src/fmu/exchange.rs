@@ -1,7 +1,14 @@
-//! The profile in Model Exchange: no continuous state (θ, θ̇ and θ̈ are closed forms of time)
-//! and no discrete state; the instants where θ̈ or its rate jumps (the move's start and end,
-//! and for the bang-bang and trapezoidal moves the ends of the ramps) are time events, so an
-//! integrator downstream never steps across one.
+//! The profile in Model Exchange: no continuous state (θ, θ̇ and θ̈ are closed forms of time);
+//! the instants where θ̈ or its rate jumps (the move's start and end, and for the bang-bang and
+//! trapezoidal moves the ends of the ramps) are time events, so an integrator downstream never
+//! steps across one.
+//!
+//! At a corner θ̈ has two values at the same instant: the left limit, which continuous-time
+//! mode must give while the integrator reaches the corner, and the value after the jump, which
+//! it must give once the event at that instant has been handled (FMI 2.0 §3.1: the event
+//! iteration's result is the right limit, and the integration restarts from it). What tells
+//! them apart is the model's one discrete state, the time of the last event its discrete
+//! update handled ([`acceleration_in_continuous_time`]).
 
 use motion_laws::{Profile, Shape};
 
@@ -43,10 +50,14 @@ pub fn corners(profile: &Profile) -> Vec<f64> {
     times
 }
 
-/// θ̈ as continuous-time mode sees it at `t`: the left limit at a corner (the jump is the
-/// event's, which comes after), the closed form elsewhere.
-pub fn acceleration_before_events(profile: &Profile, t: f64) -> f64 {
-    if corners(profile).contains(&t) {
+/// θ̈ as continuous-time mode sees it at `t`, `handled` being the time of the last event the
+/// discrete update handled: at a corner later than that, the left limit (the jump is its
+/// event's, which comes after); at a corner whose event is handled (at or before `handled`),
+/// and anywhere off the corners, the closed form, which is right-continuous (the value after
+/// the jump).
+pub fn acceleration_in_continuous_time(profile: &Profile, t: f64, handled: Option<f64>) -> f64 {
+    let pending = handled.is_none_or(|h| h < t);
+    if pending && corners(profile).contains(&t) {
         // The corner is the first time past the jump, so the time before it is before.
         profile.acceleration_at(t.next_down())
     } else {
