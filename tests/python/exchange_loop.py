@@ -147,7 +147,8 @@ def model_exchange_loop(profile_path, plant_path, tmp_dir, stop, h, outputs, tol
                 for f in (profile, plant):
                     f.fmu.enterEventMode()
                 next_event = _settle(profile)
-                # The value after the jump, which the profile gives in event mode.
+                # The value after the jump (the profile's once its update is done, in event
+                # mode and in continuous-time mode alike), set before the plant's update.
                 plant.set_real("motor_acceleration", profile.real("motor_acceleration"))
                 _settle(plant)
                 for f in (profile, plant):

@@ -121,10 +121,12 @@ def test_fmi_sim_model_exchange_of_the_motion_profile_is_its_closed_form(fmi_sim
     me = on_grid(me, t)
     assert np.max(np.abs(me["motor_angle"] - [move.angle_at(s) for s in t])) <= 1e-12
     assert np.max(np.abs(me["motor_speed"] - [move.speed(s) for s in t])) <= 1e-12
-    # θ̈ is the profile's own at every sample off the corners (fmi-sim samples them too).
-    off = ~np.isin(np.round(t, 12), [0.0, 0.15, 0.3])
+    # θ̈ is the profile's own at every sample, the corners 0, 0.15 and 0.3 s included: each is
+    # a time event, and the row kept there (written after the event) has the value after the
+    # jump, as the move's right-continuous θ̈.
+    assert np.any(np.isin(np.round(t, 12), [0.0, 0.15, 0.3]))
     accel = np.array([move.acceleration(s) for s in t])
-    assert np.max(np.abs(me["motor_acceleration"][off] - accel[off])) <= 1e-9
+    assert np.max(np.abs(me["motor_acceleration"] - accel)) <= 1e-9
 
 
 @pytest.mark.parametrize("law", [1, 2, 3])
