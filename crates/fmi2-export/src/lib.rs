@@ -1,5 +1,5 @@
-//! The generic FMI 2.0 glue of the project's FMUs: Co-Simulation, and Model Exchange for a
-//! model that opts in (its description declares `<ModelExchange>`, its [`Model`] supplies the
+//! The generic FMI glue of the project's FMUs, FMI 2.0 and FMI 3.0: Co-Simulation, and (FMI
+//! 2.0) Model Exchange for a model that opts in (its description declares `<ModelExchange>`, its [`Model`] supplies the
 //! continuous states, derivatives, event indicators and discrete updates).
 //!
 //! An FMU crate implements [`Model`] (its generated [`Description`], a [field table](table)
@@ -30,7 +30,10 @@
 //!   event indicators, discrete updates), their sizes checked against the description;
 //! - [`directional`]: fmi2GetDirectionalDerivative, the Jacobians of a Model Exchange model
 //!   that provides them ([`Model::directional_derivative`]), refused with a message otherwise;
-//! - [`logger`]: messages to the master, honouring the log categories, `%` escaped.
+//! - [`logger`]: messages to the master, honouring the log categories, `%` escaped;
+//! - [`fmi3`]: the same models as FMI 3.0 Co-Simulation FMUs ([`export_fmi3!`], emitted by
+//!   [`export_fmi2!`] beside the FMI 2.0 functions): the same instances, guard, phase table,
+//!   refusals, handles and state format, under FMI 3.0's names and calls.
 
 pub mod access;
 pub mod check;
@@ -38,6 +41,7 @@ pub mod directional;
 pub mod exchange;
 mod export;
 mod export_me;
+pub mod fmi3;
 pub mod functions;
 pub mod handles;
 pub mod instance;
