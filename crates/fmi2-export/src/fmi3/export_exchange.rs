@@ -1,5 +1,5 @@
 //! The Model Exchange part of [`export_fmi3!`](crate::export_fmi3), over
-//! [`crate::fmi3::exchange`].
+//! [`crate::fmi3::exchange`] and [`crate::fmi3::directional`].
 
 /// Emits FMI 3.0's Model Exchange functions of the [`Model`](crate::Model) type given, each
 /// checked at compile time against `fmi-sys`'s `fmi3…TYPE` typedef. Invoked by
@@ -8,6 +8,26 @@
 #[macro_export]
 macro_rules! export_fmi3_exchange {
     ($model:ty) => {
+        #[doc = "FMI 3.0 `fmi3GetDirectionalDerivative` of the model (see `fmi2_export::fmi3`)."]
+        #[no_mangle]
+        #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+        pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+            c: $crate::fmi_sys::fmi3::fmi3Instance,
+            unknowns: *const $crate::fmi_sys::fmi3::fmi3ValueReference,
+            n_unknowns: usize,
+            knowns: *const $crate::fmi_sys::fmi3::fmi3ValueReference,
+            n_knowns: usize,
+            seed: *const $crate::fmi_sys::fmi3::fmi3Float64,
+            n_seed: usize,
+            sensitivity: *mut $crate::fmi_sys::fmi3::fmi3Float64,
+            n_sensitivity: usize,
+        ) -> $crate::fmi_sys::fmi3::fmi3Status {
+            $crate::fmi3::directional::get_directional_derivative::<$model>(
+                c, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed, sensitivity, n_sensitivity,
+            )
+        }
+        const _: $crate::fmi_sys::fmi3::fmi3GetDirectionalDerivativeTYPE = Some(fmi3GetDirectionalDerivative);
+
         #[doc = "FMI 3.0 `fmi3EnterEventMode` of the model (see `fmi2_export::fmi3`)."]
         #[no_mangle]
         #[allow(non_snake_case, clippy::missing_safety_doc)]

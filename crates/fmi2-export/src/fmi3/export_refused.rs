@@ -1,5 +1,5 @@
 //! The functions of FMI 3.0 that the FMUs do not provide, each refused with the reason: the
-//! rest of [`export_fmi3!`](crate::export_fmi3) (derivatives, dependencies, configuration
+//! rest of [`export_fmi3!`](crate::export_fmi3) (adjoint derivatives, dependencies, configuration
 //! mode, clocks, event mode in Co-Simulation, Scheduled Execution).
 
 /// Emits the refused FMI 3.0 functions of the [`Model`](crate::Model) type given, each checked
@@ -10,24 +10,6 @@
 #[macro_export]
 macro_rules! export_fmi3_refused {
     ($model:ty) => {
-        #[doc = "FMI 3.0 `fmi3GetDirectionalDerivative` of the model (see `fmi2_export::fmi3`)."]
-        #[no_mangle]
-        #[allow(non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-            c: $crate::fmi_sys::fmi3::fmi3Instance,
-            _unknowns: *const $crate::fmi_sys::fmi3::fmi3ValueReference,
-            _n_unknowns: usize,
-            _knowns: *const $crate::fmi_sys::fmi3::fmi3ValueReference,
-            _n_knowns: usize,
-            _seed: *const $crate::fmi_sys::fmi3::fmi3Float64,
-            _n_seed: usize,
-            _sensitivity: *mut $crate::fmi_sys::fmi3::fmi3Float64,
-            _n_sensitivity: usize,
-        ) -> $crate::fmi_sys::fmi3::fmi3Status {
-            $crate::fmi3::functions::refused::<$model>(c, $crate::fmi3::Call::fmi3($crate::Function::GetDirectionalDerivative, "fmi3GetDirectionalDerivative"), "directional derivatives are not provided (providesDirectionalDerivatives=false)")
-        }
-        const _: $crate::fmi_sys::fmi3::fmi3GetDirectionalDerivativeTYPE = Some(fmi3GetDirectionalDerivative);
-
         #[doc = "FMI 3.0 `fmi3GetAdjointDerivative` of the model (see `fmi2_export::fmi3`)."]
         #[no_mangle]
         #[allow(non_snake_case, clippy::missing_safety_doc)]

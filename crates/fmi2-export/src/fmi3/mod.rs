@@ -31,9 +31,13 @@
 //!   controller's sample instants and the motion profile's time events), the states, their
 //!   derivatives and nominals the same arrays.
 //!
+//! - [`directional`]: fmi3GetDirectionalDerivative over the model's Jacobian, the same one
+//!   fmi2GetDirectionalDerivative gives (Model Exchange only; fmi3GetAdjointDerivative refused).
+//!
 //! Scheduled Execution is refused at instantiation.
 
 pub mod access;
+pub mod directional;
 pub mod exchange;
 mod export;
 mod export_exchange;
