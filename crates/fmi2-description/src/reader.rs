@@ -203,7 +203,8 @@ impl ModelDescription {
         let mut md = ModelDescription::default();
         // Element names from the root down to the current element.
         let mut path: Vec<String> = Vec::new();
-        // Unit of each SimpleType, for variables that only give a declaredType.
+        // Unit of each SimpleType (FMI 2.0) or Float64Type (FMI 3.0), for variables that only
+        // give a declaredType.
         let mut type_units: BTreeMap<String, String> = BTreeMap::new();
         let mut current_simple_type: Option<String> = None;
         let mut current_var: Option<(Attrs, Option<Attrs>)> = None;
@@ -365,6 +366,13 @@ impl ModelDescription {
                 }
                 (Some("TypeDefinitions"), "SimpleType") => {
                     current_simple_type = attrs.get("name").cloned();
+                }
+                // FMI 3.0: the type definition is the element itself (`<Float64Type name="…"
+                // unit="…"/>`), named by a variable's declaredType as in FMI 2.0.
+                (Some("TypeDefinitions"), t) if t.ends_with("Type") => {
+                    if let (Some(n), Some(u)) = (attrs.get("name"), attrs.get("unit")) {
+                        type_units.insert(n.clone(), u.clone());
+                    }
                 }
                 (Some("SimpleType"), _) => {
                     if let (Some(t), Some(u)) = (&current_simple_type, attrs.get("unit")) {

@@ -121,18 +121,39 @@ fn the_plants_fmi3_description_has_the_fmi2_variables_one_by_one() {
     let fmi3 = ModelDescription::parse(&fmi3_model_description(&xml).unwrap()).unwrap();
     assert_eq!(fmi3.fmi_version, "3.0");
     compare(&fmi2, &fmi3, &[("natural_frequency", 20, 5)]);
+    // The plant's Model Exchange Jacobian is served through FMI 3.0 as through FMI 2.0.
+    let me = |md: &ModelDescription, k: &str| {
+        md.me_flags
+            .iter()
+            .find(|(n, _)| n == k)
+            .map(|(_, v)| v.clone())
+    };
+    assert_eq!(
+        me(&fmi2, "providesDirectionalDerivative").as_deref(),
+        Some("true")
+    );
+    assert_eq!(
+        me(&fmi3, "providesDirectionalDerivatives").as_deref(),
+        Some("true")
+    );
     // The modal states stay scalars: they are the Model Exchange states.
     assert!(fmi3.variable_named("modal_displacement[1]").is_some());
     // Dependencies on natural_frequency's elements name the array once; the strain's on the
-    // modal displacements name their value references.
+    // inputs and the modal displacements name their value references.
     let strain = fmi3
         .structure
         .iter()
         .find(|u| u.kind == "Output" && u.reference == "10")
         .unwrap();
+    // The inputs (vr 0 and 1: the static correction's load) and the 44 modal displacements.
+    let expected: Vec<String> = ["0", "1"]
+        .into_iter()
+        .map(String::from)
+        .chain((1001..=1044).map(|vr: u32| vr.to_string()))
+        .collect();
     assert_eq!(
         strain.dependencies.as_deref(),
-        Some("1001 1002 1003 1004 1005 1006 1007 1008 1009 1010")
+        Some(expected.join(" ").as_str())
     );
     let nf: Vec<_> = fmi3
         .structure
@@ -157,6 +178,13 @@ fn every_fmus_fmi3_description_is_generated_and_matches() {
             &[]
         };
         compare(&fmi2, &fmi3, arrays);
+        let flag =
+            |md: &ModelDescription, k: &str| md.me_flags.iter().any(|(n, v)| n == k && v == "true");
+        assert_eq!(
+            flag(&fmi3, "providesDirectionalDerivatives"),
+            flag(&fmi2, "providesDirectionalDerivative"),
+            "{path:?}"
+        );
     }
 }
 
@@ -184,10 +212,82 @@ fn the_check_refuses_a_description_that_disagrees() {
         ),
         (r#"<Int32 name="model""#, r#"<Int64 name="model""#, "model"),
         (r#"name="time""#, r#"name="t""#, "time"),
+        (
+            r#"needsCompletedIntegratorStep="true" providesDirectionalDerivatives="true""#,
+            r#"needsCompletedIntegratorStep="true" providesDirectionalDerivatives="false""#,
+            "providesDirectionalDerivative",
+        ),
+        (
+            r#"<Float64Type name="rad/s" unit="rad/s"/>"#,
+            r#"<Float64Type name="rad/s" unit="rad/s2"/>"#,
+            "unit or bounds",
+        ),
+        (
+            r#"declaredType="m" start="0.35""#,
+            r#"declaredType="V" start="0.35""#,
+            "unit or bounds",
+        ),
     ] {
         assert!(good.contains(from), "{from}");
         let bad = ModelDescription::parse(&good.replacen(from, to, 1)).unwrap();
         let e = check_fmi3(&fmi2, &bad).unwrap_err();
         assert!(e.contains(why), "{from} -> {to}: {e}");
+    }
+}
+
+/// The attribute `name="…"` of an element's text, if written.
+fn attribute<'a>(element: &'a str, name: &str) -> Option<&'a str> {
+    let key = format!(" {name}=\"");
+    let at = element.find(&key)? + key.len();
+    Some(&element[at..at + element[at..].find('"')?])
+}
+
+#[test]
+fn units_are_given_through_one_float64_type_per_unit() {
+    for (path, xml) in descriptions() {
+        let fmi2 = ModelDescription::parse(&xml).unwrap();
+        let text = fmi3_model_description(&xml).unwrap();
+        let (head, variables) = text.split_once("<ModelVariables>").unwrap();
+        // The FMI 2.0 units of the Real variables, and time's, read from the FMI 2.0 side.
+        let mut units: Vec<&str> = fmi2
+            .variables
+            .iter()
+            .filter_map(|v| v.unit.as_deref())
+            .chain(["s"])
+            .collect();
+        units.sort_unstable();
+        units.dedup();
+        let types: Vec<&str> = head
+            .lines()
+            .filter(|l| l.trim_start().starts_with("<Float64Type "))
+            .collect();
+        let mut named: Vec<&str> = types
+            .iter()
+            .map(|t| attribute(t, "unit").unwrap())
+            .collect();
+        named.sort_unstable();
+        assert_eq!(named, units, "{path:?}: one Float64Type per unit used");
+        for t in &types {
+            assert_eq!(attribute(t, "name"), attribute(t, "unit"), "{path:?}: {t}");
+        }
+        for line in variables
+            .lines()
+            .filter(|l| l.trim_start().starts_with('<'))
+        {
+            assert!(attribute(line, "unit").is_none(), "{path:?}: {line}");
+            if let Some(ty) = attribute(line, "declaredType") {
+                assert!(
+                    line.trim_start().starts_with("<Float64 "),
+                    "{path:?}: {line}"
+                );
+                let name = attribute(line, "name").unwrap();
+                let fmi2_unit = fmi2
+                    .variables
+                    .iter()
+                    .find(|v| v.name == name || v.name.starts_with(&format!("{name}[")))
+                    .map_or(Some("s"), |v| v.unit.as_deref());
+                assert_eq!(Some(ty), fmi2_unit, "{path:?}: {name}");
+            }
+        }
     }
 }

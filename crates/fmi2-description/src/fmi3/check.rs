@@ -7,7 +7,8 @@ use super::{element, fmi3_type};
 use crate::reader::{ModelDescription, Variable};
 
 /// Checks that the FMI 3.0 description `fmi3` says what the FMI 2.0 description `fmi2` says:
-/// the same instantiation token, model identifier and units; `time` its one independent
+/// the same instantiation token, model identifier, units and Model Exchange directional
+/// derivatives; `time` its one independent
 /// variable; every FMI 2.0 variable present, as itself or as element k of an array whose value
 /// reference is element 1's, with the same value reference, the type's counterpart, the same
 /// causality, variability, initial, unit, bounds, start and derivative state (by value
@@ -30,6 +31,16 @@ pub fn check_fmi3(fmi2: &ModelDescription, fmi3: &ModelDescription) -> Result<()
     }
     if fmi3.me_model_identifier != fmi2.me_model_identifier {
         return Err("the Model Exchange model identifiers differ".into());
+    }
+    let me_flag = |md: &ModelDescription, name: &str| {
+        md.me_flags
+            .iter()
+            .any(|(k, v)| k == name && v.trim() == "true")
+    };
+    if me_flag(fmi2, "providesDirectionalDerivative")
+        != me_flag(fmi3, "providesDirectionalDerivatives")
+    {
+        return Err("<ModelExchange>'s providesDirectionalDerivative(s) differ".into());
     }
     if fmi3.derivatives.len() != fmi2.derivatives.len() {
         return Err("the numbers of continuous states differ".into());

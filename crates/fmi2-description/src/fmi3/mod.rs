@@ -4,8 +4,9 @@
 //!
 //! The mapping, variable by variable:
 //!
-//! - `Real` → `Float64` (unit, min, max, start and `derivative` carried; the derivative's state
-//!   named by its value reference instead of its index), `Integer` → `Int32` (min, max, start:
+//! - `Real` → `Float64` (min, max, start and `derivative` carried; the derivative's state
+//!   named by its value reference instead of its index; the unit through a `<Float64Type>` of
+//!   that unit named in `declaredType`, see [`types`]), `Integer` → `Int32` (min, max, start:
 //!   the glue's Integer parameters, the choices such as `model` or `law` included, stay 32-bit
 //!   integers with their declared range, so one value means the same in both versions),
 //!   `Boolean` → `Boolean`. The glue has no other types.
@@ -28,7 +29,8 @@
 //!   array) are carried.
 //! - Co-Simulation with no event mode, no intermediate update, never an early return; Model
 //!   Exchange when the FMI 2.0 description declares it (`needsCompletedIntegratorStep` the
-//!   negation of FMI 2.0's `completedIntegratorStepNotNeeded`). FMI 3.0 event indicators are
+//!   negation of FMI 2.0's `completedIntegratorStepNotNeeded`, `providesDirectionalDerivatives`
+//!   FMI 2.0's `providesDirectionalDerivative`). FMI 3.0 event indicators are
 //!   variables, so a description with FMI 2.0 event indicators is refused (the FMUs have none).
 
 use std::collections::HashSet;
@@ -40,6 +42,7 @@ use crate::reader::{ModelDescription, Variable};
 
 mod check;
 mod plan;
+mod types;
 pub use check::check_fmi3;
 pub(crate) use plan::element;
 use plan::generic;
@@ -167,7 +170,7 @@ fn variable(s: &mut String, md: &ModelDescription, plan: &Plan, i: usize) -> Res
         attr(s, "initial", initial);
     }
     if let Some(unit) = &v.unit {
-        attr(s, "unit", unit);
+        attr(s, "declaredType", types::type_name(unit));
     }
     if let Some(min) = &v.min {
         attr(s, "min", min);
@@ -263,8 +266,14 @@ pub fn generate_fmi3(md: &ModelDescription) -> Result<String, String> {
             "needsCompletedIntegratorStep",
             if not_needed { "false" } else { "true" },
         );
+        // The glue's fmi3GetDirectionalDerivative is fmi2GetDirectionalDerivative's Jacobian:
+        // provided exactly where the FMI 2.0 description says so.
+        let directional = flag(me, "providesDirectionalDerivative") == Some("true");
         for (name, value) in [
-            ("providesDirectionalDerivatives", "false"),
+            (
+                "providesDirectionalDerivatives",
+                if directional { "true" } else { "false" },
+            ),
             ("providesAdjointDerivatives", "false"),
             ("providesEvaluateDiscreteStates", "false"),
         ] {
@@ -324,6 +333,8 @@ pub fn generate_fmi3(md: &ModelDescription) -> Result<String, String> {
         }
         s.push_str("  </UnitDefinitions>\n");
     }
+    let time_unit = md.units.iter().any(|u| u == "s").then_some("s");
+    types::write_type_definitions(&mut s, &types::float64_units(md, time_unit));
     if !md.log_categories.is_empty() {
         s.push_str("  <LogCategories>\n");
         for (name, d) in &md.log_categories {
@@ -353,8 +364,8 @@ pub fn generate_fmi3(md: &ModelDescription) -> Result<String, String> {
     s.push_str(
         " description=\"Simulation time\" causality=\"independent\" variability=\"continuous\"",
     );
-    if md.units.iter().any(|u| u == "s") {
-        s.push_str(" unit=\"s\"");
+    if let Some(u) = time_unit {
+        attr(&mut s, "declaredType", types::type_name(u));
     }
     s.push_str("/>\n");
     let mut i = 0;
