@@ -14,6 +14,7 @@
 use fmi_sys::fmi2::*;
 
 use crate::functions::{guard, out, slice, slice_mut, Call};
+use crate::instance::Instance;
 use crate::logger::Category;
 use crate::model::Model;
 use crate::outcome::{refuse, Outcome};
@@ -54,27 +55,34 @@ pub unsafe fn new_discrete_states<M: Model>(
 ) -> fmi2Status {
     guard::<M>(c, func, |inst| {
         let info = out(event_info, "fmi2eventInfo")?;
-        let update = inst.model.update_discrete_states(&inst.ctx)?;
-        let next = update.next_time_event;
-        if let Some(t) = next.filter(|t| !t.is_finite()) {
-            return refuse(format!("the model's next time event {t} is not finite"));
-        }
-        let flag = |b: bool| b as fmi2Boolean;
-        *info = fmi2EventInfo {
-            newDiscreteStatesNeeded: flag(update.again),
-            terminateSimulation: flag(update.terminate),
-            nominalsOfContinuousStatesChanged: flag(update.nominals_changed),
-            valuesOfContinuousStatesChanged: flag(update.values_changed),
-            nextEventTimeDefined: flag(next.is_some()),
-            nextEventTime: next.unwrap_or(0.0),
-        };
-        if let Some(t) = next {
-            inst.log(
-                Category::Events,
-                &format!("t = {}: next time event at {t}", inst.ctx.time()),
-            );
-        }
+        *info = discrete_update(inst)?;
         Ok(())
+    })
+}
+
+/// The body of fmi2NewDiscreteStates and fmi3UpdateDiscreteStates, run inside the caller's
+/// one guard (so a call is logged once): the model's discrete update at the current time and
+/// its next time event, checked finite.
+pub(crate) fn discrete_update<M: Model>(inst: &mut Instance<M>) -> Outcome<fmi2EventInfo> {
+    let update = inst.model.update_discrete_states(&inst.ctx)?;
+    let next = update.next_time_event;
+    if let Some(t) = next.filter(|t| !t.is_finite()) {
+        return refuse(format!("the model's next time event {t} is not finite"));
+    }
+    let flag = |b: bool| b as fmi2Boolean;
+    if let Some(t) = next {
+        inst.log(
+            Category::Events,
+            &format!("t = {}: next time event at {t}", inst.ctx.time()),
+        );
+    }
+    Ok(fmi2EventInfo {
+        newDiscreteStatesNeeded: flag(update.again),
+        terminateSimulation: flag(update.terminate),
+        nominalsOfContinuousStatesChanged: flag(update.nominals_changed),
+        valuesOfContinuousStatesChanged: flag(update.values_changed),
+        nextEventTimeDefined: flag(next.is_some()),
+        nextEventTime: next.unwrap_or(0.0),
     })
 }
 
@@ -100,8 +108,7 @@ pub unsafe fn completed_integrator_step<M: Model>(
     guard::<M>(c, func, |inst| {
         let enter = out(enter_event_mode, "enterEventMode")?;
         let terminate = out(terminate_simulation, "terminateSimulation")?;
-        let event = inst.model.completed_integrator_step(&inst.ctx)?;
-        *enter = event as fmi2Boolean;
+        *enter = inst.model.completed_integrator_step(&inst.ctx)? as fmi2Boolean;
         *terminate = fmi2False as fmi2Boolean;
         Ok(())
     })

@@ -90,7 +90,10 @@ pub unsafe fn guard<M: Model>(
     if !func.allowed().contains(&inst.ctx.phase()) {
         inst.log(
             Category::Error,
-            &format!("{name}: not allowed in state {:?}", inst.ctx.phase()),
+            &format!(
+                "{name}: not allowed in state {}",
+                inst.ctx.phase().name(inst.ctx.logger.version())
+            ),
         );
         return fmi2Status_fmi2Error;
     }

@@ -126,6 +126,15 @@ impl Logger {
         }
     }
 
+    /// The FMI version of the master's callback, 2 or 3: the version the instance was made
+    /// with, whose names its messages use.
+    pub fn version(&self) -> u8 {
+        match self.callback {
+            Callback::Fmi2(..) => 2,
+            Callback::Fmi3(..) => 3,
+        }
+    }
+
     /// The instance name the master gave.
     pub fn instance_name(&self) -> &str {
         self.instance_name.to_str().unwrap_or("?")

@@ -88,7 +88,11 @@ impl Context {
         if self.phase != phase {
             self.log(
                 Category::Events,
-                &format!("state {:?} -> {:?}", self.phase, phase),
+                &format!(
+                    "state {} -> {}",
+                    self.phase.name(self.logger.version()),
+                    phase.name(self.logger.version())
+                ),
             );
             self.phase = phase;
         }

@@ -42,6 +42,22 @@ pub enum Phase {
 }
 
 impl Phase {
+    /// The state's name in the messages of an instance of FMI `version` 2 or 3: FMI 3.0
+    /// calls Co-Simulation's `StepComplete` Step Mode; the other names are both versions'.
+    pub fn name(self, version: u8) -> &'static str {
+        match self {
+            Phase::Instantiated => "Instantiated",
+            Phase::InitializationMode => "InitializationMode",
+            Phase::StepComplete if version >= 3 => "StepMode",
+            Phase::StepComplete => "StepComplete",
+            Phase::Terminated => "Terminated",
+            Phase::Error => "Error",
+            Phase::Fatal => "Fatal",
+            Phase::EventMode => "EventMode",
+            Phase::ContinuousTimeMode => "ContinuousTimeMode",
+        }
+    }
+
     /// The interface whose instances alone reach this state, if only one's do.
     pub fn interface(self) -> Option<Interface> {
         match self {

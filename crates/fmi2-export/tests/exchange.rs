@@ -386,6 +386,24 @@ fn fmi3_model_exchange_runs_the_same_model() {
     use std::ptr::{null, null_mut};
     const OK3: fmi3Status = fmi3Status_fmi3OK;
     const ERROR3: fmi3Status = fmi3Status_fmi3Error;
+    /// What the instance logs (loggingOn: logCalls and logEvents too).
+    static LOG: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+    unsafe extern "C" fn record(
+        _: fmi3InstanceEnvironment,
+        _: fmi3Status,
+        _: fmi3String,
+        m: fmi3String,
+    ) {
+        let text = std::ffi::CStr::from_ptr(m).to_string_lossy().into_owned();
+        LOG.lock().unwrap_or_else(|e| e.into_inner()).push(text);
+    }
+    let calls = |name: &str| {
+        LOG.lock()
+            .unwrap()
+            .iter()
+            .filter(|m| m.as_str() == name)
+            .count()
+    };
     let name = CString::new("decay3").unwrap();
     let token = CString::new(GUID).unwrap();
     unsafe {
@@ -394,9 +412,9 @@ fn fmi3_model_exchange_runs_the_same_model() {
             token.as_ptr(),
             null(),
             false,
-            false,
+            true,
             null_mut(),
-            None,
+            Some(record),
         );
         assert!(!c.is_null());
         let (mut e, mut t, mut early, mut last) = (false, false, false, 0.0);
@@ -424,6 +442,13 @@ fn fmi3_model_exchange_runs_the_same_model() {
         };
         assert_eq!(update(c), (OK3, [false, false, false, false, true], 1.0));
         assert_eq!(fmi3EnterContinuousTimeMode(c), OK3);
+        // One call, one logCalls line; the state changes in FMI 3.0's names.
+        assert_eq!(calls("fmi3UpdateDiscreteStates"), 1);
+        assert!(LOG
+            .lock()
+            .unwrap()
+            .iter()
+            .any(|m| m == "state EventMode -> ContinuousTimeMode"));
         let (mut nx, mut nz) = (0, 0);
         assert_eq!(fmi3GetNumberOfContinuousStates(c, &mut nx), OK3);
         assert_eq!(fmi3GetNumberOfEventIndicators(c, &mut nz), OK3);
@@ -460,6 +485,7 @@ fn fmi3_model_exchange_runs_the_same_model() {
             OK3
         );
         assert_eq!((enter, terminate), (false, false));
+        assert_eq!(calls("fmi3CompletedIntegratorStep"), 1);
         assert_eq!(
             fmi3CompletedIntegratorStep(c, false, null_mut(), &mut terminate),
             ERROR3

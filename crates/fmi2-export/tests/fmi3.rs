@@ -438,3 +438,33 @@ fn the_logger_speaks_fmi3_and_the_guard_refuses_stray_instances() {
         assert_eq!(fmi3Terminate(0x1234 as fmi3Instance), ERROR);
     }
 }
+
+#[test]
+fn states_are_named_in_fmi3_terms_and_each_call_is_logged_once() {
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    take_log();
+    let c = stepping();
+    let log = take_log();
+    // FMI 3.0's Step Mode, not FMI 2.0's StepComplete.
+    assert!(
+        log.iter()
+            .any(|m| m == "state InitializationMode -> StepMode"),
+        "{log:?}"
+    );
+    assert!(!log.iter().any(|m| m.contains("StepComplete")), "{log:?}");
+    let once = |name: &str| log.iter().filter(|m| m.as_str() == name).count() == 1;
+    assert!(
+        once("fmi3EnterInitializationMode") && once("fmi3ExitInitializationMode"),
+        "{log:?}"
+    );
+    unsafe {
+        assert_eq!(
+            fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            ERROR
+        );
+        fmi3FreeInstance(c);
+    }
+    assert!(logged(
+        "fmi3EnterInitializationMode: not allowed in state StepMode"
+    ));
+}

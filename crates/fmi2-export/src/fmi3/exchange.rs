@@ -9,7 +9,7 @@
 
 use std::ptr::null_mut;
 
-use fmi_sys::fmi2::{fmi2Boolean, fmi2Component, fmi2EventInfo, fmi2Status_fmi2OK};
+use fmi_sys::fmi2::fmi2Component;
 use fmi_sys::fmi3::*;
 
 use super::functions::make;
@@ -75,40 +75,26 @@ pub struct UpdateOut {
 }
 
 /// fmi3UpdateDiscreteStates: fmi2NewDiscreteStates' update (the model's discrete update at
-/// the current time, its time events), its fmi2EventInfo written into FMI 3.0's six
-/// out-arguments (all checked non-NULL first, through the guard).
+/// the current time, its time events) written into FMI 3.0's six out-arguments, all checked
+/// non-NULL first; one guard, so logCalls logs the call once.
 pub unsafe fn update_discrete_states<M: Model>(c: fmi3Instance, outs: UpdateOut) -> fmi3Status {
     let f = call(Function::NewDiscreteStates, "fmi3UpdateDiscreteStates");
-    let pointers = guard::<M>(c as fmi2Component, f, |_| {
-        out(outs.again, "discreteStatesNeedUpdate")?;
-        out(outs.terminate, "terminateSimulation")?;
-        out(outs.nominals_changed, "nominalsOfContinuousStatesChanged")?;
-        out(outs.values_changed, "valuesOfContinuousStatesChanged")?;
-        out(outs.next_defined, "nextEventTimeDefined")?;
-        out(outs.next_time, "nextEventTime")?;
+    status(guard::<M>(c as fmi2Component, f, |inst| {
+        let again = out(outs.again, "discreteStatesNeedUpdate")?;
+        let terminate = out(outs.terminate, "terminateSimulation")?;
+        let nominals = out(outs.nominals_changed, "nominalsOfContinuousStatesChanged")?;
+        let values = out(outs.values_changed, "valuesOfContinuousStatesChanged")?;
+        let defined = out(outs.next_defined, "nextEventTimeDefined")?;
+        let next = out(outs.next_time, "nextEventTime")?;
+        let info = exchange::discrete_update(inst)?;
+        *again = info.newDiscreteStatesNeeded != 0;
+        *terminate = info.terminateSimulation != 0;
+        *nominals = info.nominalsOfContinuousStatesChanged != 0;
+        *values = info.valuesOfContinuousStatesChanged != 0;
+        *defined = info.nextEventTimeDefined != 0;
+        *next = info.nextEventTime;
         Ok(())
-    });
-    if pointers != fmi2Status_fmi2OK {
-        return status(pointers);
-    }
-    let mut info = fmi2EventInfo {
-        newDiscreteStatesNeeded: 0,
-        terminateSimulation: 0,
-        nominalsOfContinuousStatesChanged: 0,
-        valuesOfContinuousStatesChanged: 0,
-        nextEventTimeDefined: 0,
-        nextEventTime: 0.0,
-    };
-    let s = exchange::new_discrete_states::<M>(c as fmi2Component, f, &mut info);
-    if s == fmi2Status_fmi2OK {
-        *outs.again = info.newDiscreteStatesNeeded != 0;
-        *outs.terminate = info.terminateSimulation != 0;
-        *outs.nominals_changed = info.nominalsOfContinuousStatesChanged != 0;
-        *outs.values_changed = info.valuesOfContinuousStatesChanged != 0;
-        *outs.next_defined = info.nextEventTimeDefined != 0;
-        *outs.next_time = info.nextEventTime;
-    }
-    status(s)
+    }))
 }
 
 /// fmi3EnterContinuousTimeMode.
@@ -123,7 +109,9 @@ pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> fmi3Statu
     ))
 }
 
-/// fmi3CompletedIntegratorStep: fmi2CompletedIntegratorStep's answer as fmi3Booleans.
+/// fmi3CompletedIntegratorStep: fmi2CompletedIntegratorStep's answer as fmi3Booleans (the
+/// master's pointers checked as FMI 2.0's are, before anything is written; one guard, so
+/// logCalls logs the call once).
 pub unsafe fn completed_integrator_step<M: Model>(
     c: fmi3Instance,
     enter_event_mode: *mut fmi3Boolean,
@@ -133,23 +121,13 @@ pub unsafe fn completed_integrator_step<M: Model>(
         Function::CompletedIntegratorStep,
         "fmi3CompletedIntegratorStep",
     );
-    let (mut enter, mut terminate): (fmi2Boolean, fmi2Boolean) = (0, 0);
-    // The master's pointers are checked as FMI 2.0's are, before anything is written.
-    let pointers = guard::<M>(c as fmi2Component, f, |_| {
-        out(enter_event_mode, "enterEventMode")?;
-        out(terminate_simulation, "terminateSimulation")?;
+    status(guard::<M>(c as fmi2Component, f, |inst| {
+        let enter = out(enter_event_mode, "enterEventMode")?;
+        let terminate = out(terminate_simulation, "terminateSimulation")?;
+        *enter = inst.model.completed_integrator_step(&inst.ctx)?;
+        *terminate = false;
         Ok(())
-    });
-    if pointers != fmi2Status_fmi2OK {
-        return status(pointers);
-    }
-    let s =
-        exchange::completed_integrator_step::<M>(c as fmi2Component, f, &mut enter, &mut terminate);
-    if s == fmi2Status_fmi2OK {
-        *enter_event_mode = enter != 0;
-        *terminate_simulation = terminate != 0;
-    }
-    status(s)
+    }))
 }
 
 /// fmi3SetTime.
