@@ -29,9 +29,10 @@
 //! - [`exchange`]: the Model Exchange functions (modes, time, continuous states, derivatives,
 //!   event indicators, discrete updates), their sizes checked against the description;
 //! - [`directional`]: fmi2GetDirectionalDerivative, the Jacobians of a Model Exchange model
-//!   that provides them ([`Model::directional_derivative`]), refused with a message otherwise;
+//!   that provides them ([`Model::directional_derivative`]), refused with a message otherwise
+//!   (FMI 3.0's fmi3GetDirectionalDerivative, [`fmi3::directional`], runs the same checks);
 //! - [`logger`]: messages to the master, honouring the log categories, `%` escaped;
-//! - [`fmi3`]: the same models as FMI 3.0 Co-Simulation FMUs ([`export_fmi3!`], emitted by
+//! - [`fmi3`]: the same models as FMI 3.0 Co-Simulation (and Model Exchange) FMUs ([`export_fmi3!`], emitted by
 //!   [`export_fmi2!`] beside the FMI 2.0 functions): the same instances, guard, phase table,
 //!   refusals, handles and state format, under FMI 3.0's names and calls.
 
