@@ -5,8 +5,9 @@
 //! array checked (NULL with elements, a size other than the description's) before the model
 //! sees anything, and every number the master hands in or the model hands out checked finite.
 //!
-//! Each takes the [`Call`] it runs as (its FMI 2.0 [`Function`](crate::Function), or an FMI 3.0 name over the
-//! same row of the phase table: [`crate::fmi3`] serves FMI 3.0's Model Exchange through these).
+//! Each takes the [`Call`] it runs as (its FMI 2.0 [`Function`](crate::Function), or an FMI
+//! 3.0 name over the same row of the phase table: [`crate::fmi3`] serves FMI 3.0's Model
+//! Exchange through these).
 //!
 //! Safety contract of every function: the FMI 2.0 standard's (see [`crate::functions`]).
 #![allow(clippy::missing_safety_doc)]

@@ -6,7 +6,7 @@
 //!
 //! - `Real` → `Float64` (min, max, start and `derivative` carried; the derivative's state
 //!   named by its value reference instead of its index; the unit through a `<Float64Type>` of
-//!   that unit named in `declaredType`, see [`types`]), `Integer` → `Int32` (min, max, start:
+//!   that unit named in `declaredType`, see `fmi3/types.rs`), `Integer` → `Int32` (min, max, start:
 //!   the glue's Integer parameters, the choices such as `model` or `law` included, stay 32-bit
 //!   integers with their declared range, so one value means the same in both versions),
 //!   `Boolean` → `Boolean`. The glue has no other types.
