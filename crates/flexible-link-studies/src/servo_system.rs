@@ -36,6 +36,9 @@ pub struct ServoCase<'c> {
     pub hub_inertia: f64,
     /// The servo's torque limit [N·m]; None: the FMU's default.
     pub torque_limit: Option<f64>,
+    /// The servo's high_frequency_inertia, the inertia the hub presents at the sampling rate
+    /// (`FreeHub::sampled_inertia`) [kg·m²]; 0: the rigid J.
+    pub high_frequency_inertia: f64,
     /// The controller's start values; None: no strain loop (the actuator at 0 V).
     pub controller: Option<Vec<(&'static str, Value)>>,
     /// d₁ [N·m/V], the same in plant and controller.
@@ -66,6 +69,9 @@ pub struct ServoTrace {
     pub reference: Vec<f64>,
     /// Set when an FMU refused a step: the message.
     pub failure: Option<String>,
+    /// Set when the servo refused the design at initialisation (its stability check): the
+    /// message; nothing ran.
+    pub refused: Option<String>,
 }
 
 impl<'a> ServoSystem<'a> {
@@ -77,11 +83,10 @@ impl<'a> ServoSystem<'a> {
         })
     }
 
-    /// The servo's torque limit, as its FMU declares it by default [N·m].
-    pub fn torque_limit(&self) -> Result<f64, String> {
-        self.servo
-            .start("servo_probe", &[], 1.0)?
-            .real("torque_limit")
+    /// The servo's torque limit [N·m] and damping ratio, as its FMU declares them by default.
+    pub fn defaults(&self) -> Result<(f64, f64), String> {
+        let mut probe = self.servo.start("servo_probe", &[], 1.0)?;
+        Ok((probe.real("torque_limit")?, probe.real("damping_ratio")?))
     }
 
     /// Runs `case` from 0 for `case.duration` seconds.
@@ -109,11 +114,23 @@ impl<'a> ServoSystem<'a> {
             ("inertia", Value::Real(inertia)),
             ("bandwidth", Value::Real(case.bandwidth)),
             ("sample_period", Value::Real(h)),
+            (
+                "high_frequency_inertia",
+                Value::Real(case.high_frequency_inertia),
+            ),
         ];
         if let Some(limit) = case.torque_limit {
             servo_values.push(("torque_limit", Value::Real(limit)));
         }
-        let mut servo = self.servo.start("servo_motor", &servo_values, stop)?;
+        let mut servo = match self.servo.start("servo_motor", &servo_values, stop) {
+            Ok(servo) => servo,
+            Err(e) => {
+                return Ok(ServoTrace {
+                    refused: Some(e),
+                    ..ServoTrace::default()
+                })
+            }
+        };
         let mut motion = sys
             .motion
             .start("servo_motion", &case.motion.start_values(h), stop)?;
@@ -237,6 +254,7 @@ mod tests {
             bandwidth,
             hub_inertia,
             torque_limit: Some(limit),
+            high_frequency_inertia: 0.0,
             controller: None,
             piezo_constant: 1e-3,
             voltage_limit: 150.0,
@@ -264,6 +282,7 @@ mod tests {
             .zip(&bare.hub_torque)
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
         assert!(worst <= 1e-9 * peak, "{:e} of the peak", worst / peak);
+        assert!(bare.refused.is_none(), "{:?}", bare.refused);
         let rotor = servo.run(&case(&set, 2.0, 0.05, 30.0)).unwrap();
         let gap = run_metrics::peak(&rotor.torque) - run_metrics::peak(&rotor.hub_torque);
         assert!(gap > 1.0, "the rotor takes {gap} N·m");
@@ -296,5 +315,36 @@ mod tests {
         eprintln!("servo vs prescribed: 50 Hz {stiff_gap:.2e}, 2 Hz {soft_gap:.2e} of the peak");
         assert!(stiff_gap < 3e-2, "{stiff_gap:e}");
         assert!(soft_gap > 3.0 * stiff_gap, "{soft_gap:e} vs {stiff_gap:e}");
+    }
+
+    /// With the bare hub's J_N, as the physics crate computes it, the servo FMU refuses a 10 Hz
+    /// loop (J_N/J bounds it near 6 Hz at 1 ms), which the rigid J alone would let run into a
+    /// limit cycle; the run reports the refusal and records nothing.
+    #[test]
+    fn the_bare_hub_s_sampled_inertia_makes_the_servo_refuse_a_fast_loop() {
+        let dir = fmi2_conformance::packed::archive_dir().to_path_buf();
+        let plant = Fmu::open(&dir.join("FlexibleLinkPiezo.fmu")).unwrap_or_else(|e| panic!("{e}"));
+        let sys = System::open(&plant, &dir).unwrap();
+        let servo = ServoSystem::open(&sys, &dir).unwrap();
+        let set = table1();
+        let link = flexible_link_model::FlexibleLink::new(&Parameters {
+            hub_drive: flexible_link_model::HubDrive::Torque,
+            ..Parameters::model_ii()
+        })
+        .unwrap();
+        let j_n = link.free_hub().unwrap().sampled_inertia(H);
+        let fast = servo
+            .run(&ServoCase {
+                high_frequency_inertia: j_n,
+                ..case(&set, 10.0, 0.0, 0.5)
+            })
+            .unwrap();
+        let msg = fast
+            .refused
+            .expect("a 10 Hz loop on the bare hub must be refused");
+        assert!(msg.contains("unstable"), "{msg}");
+        assert!(fast.t.is_empty());
+        let rigid = servo.run(&case(&set, 10.0, 0.0, 0.5)).unwrap();
+        assert!(rigid.refused.is_none(), "{:?}", rigid.refused);
     }
 }

@@ -26,6 +26,7 @@ mod moves;
 pub mod paper;
 pub(crate) mod paper_numbers;
 pub(crate) mod servo;
+mod servo_report;
 
 use super::report::Report;
 use super::results::Results;
@@ -159,7 +160,7 @@ pub fn run_all(fmu: &Fmu, fmu_path: &Path, out: &Path, started: Instant) -> Resu
             if beside.join("ServoMotor.fmu").is_file() {
                 progress("study 9: the servo on the torque-driven hub", started);
                 let study9 = servo::run(system, beside, &sets)?;
-                servo::write(&study9, &mut report);
+                servo_report::write(&study9, &mut report);
                 results.study9 = Some(study9);
             } else {
                 let _ = write!(

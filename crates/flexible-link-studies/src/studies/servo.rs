@@ -2,20 +2,20 @@
 //! imposed on the hub: the ServoMotor FMU tracks it with PD plus rigid-inertia feedforward and
 //! drives the torque-driven plant (`hub_drive` = 2), for servo bandwidths from 2 to 50 Hz, with
 //! and without the PPF loop; each run against the same move prescribed, the limit a stiff
-//! servo tends to.
+//! servo tends to. The servo is told the inertia each hub presents at the sampling rate
+//! (`FreeHub::sampled_inertia`), so that its design check refuses the loops that would
+//! limit-cycle; those are reported as refused, with the bound, not run.
 
-use super::{us, xy, TABLE1, V_MAX};
-use crate::output::{fmt, fmt_opt, Table};
-use crate::plot::{Panel, Series, GREY, PALETTE};
-use crate::report::Report;
+use super::{TABLE1, V_MAX};
 use crate::results::{RunFigures, RunInput};
 use crate::servo_system::{ServoCase, ServoSystem, ServoTrace};
 use crate::sim::{ParamSet, H};
 use crate::system::{Case, Move, System};
+use control_laws::ServoParameters;
+use flexible_link_model::{FlexibleLink, HubDrive, Parameters};
 use fmi2_importer::Value;
 use serde::Serialize;
 use std::f64::consts::PI;
-use std::fmt::Write as _;
 
 /// The servo bandwidths ωb/2π swept [Hz].
 pub const BANDWIDTHS: [f64; 5] = [2.0, 5.0, 10.0, 20.0, 50.0];
@@ -25,9 +25,9 @@ const RUN_TIME: f64 = 10.0;
 /// dominates the inertia the servo sees at every frequency.
 const ROTOR_INERTIA: f64 = 0.05;
 /// d₁ [N·m/V], the plant FMU's default and the showcase system's.
-const D1: f64 = 1e-3;
+pub(super) const D1: f64 = 1e-3;
 /// The showcase move of `systems/FlexibleLinkSystem.toml` and `FlexibleLinkServo.toml`.
-const SHOWCASE: Move = Move {
+pub(super) const SHOWCASE: Move = Move {
     key: "bangbang",
     name: "bang-bang 90° in 0.3 s",
     profile: 2,
@@ -73,7 +73,7 @@ pub struct ServoRow {
     pub failure: Option<String>,
     /// The histories, for the plot.
     #[serde(skip)]
-    trace: ServoTrace,
+    pub(super) trace: ServoTrace,
 }
 
 /// The same move prescribed (`hub_drive` = 1).
@@ -86,7 +86,38 @@ pub struct PrescribedRow {
     /// The rigid link's torque J·max|θ̈_r| [N·m].
     pub rigid_torque_nm: f64,
     #[serde(skip)]
-    strain: Vec<f64>,
+    pub(super) strain: Vec<f64>,
+}
+
+/// A servo design the ServoMotor FMU refused at initialisation: nothing ran.
+#[derive(Serialize)]
+pub struct RefusedRow {
+    /// ωb/2π [Hz].
+    pub bandwidth_hz: f64,
+    /// The plant's hub_inertia, the motor's rotor [kg·m²].
+    pub hub_inertia_kg_m2: f64,
+    /// Whether the PPF loop would have run.
+    pub ppf: bool,
+    /// The FMU's message.
+    pub message: String,
+}
+
+/// One hub configuration: what the servo and the PPF filter are set up with.
+#[derive(Serialize)]
+pub struct ServoHub {
+    /// The plant's hub_inertia, the motor's rotor [kg·m²].
+    pub hub_inertia_kg_m2: f64,
+    /// The servo's J, rotor plus the plant's link_inertia [kg·m²].
+    pub servo_inertia_kg_m2: f64,
+    /// The servo's high_frequency_inertia: J_N, `FreeHub::sampled_inertia` at 1 ms [kg·m²].
+    pub high_frequency_inertia_kg_m2: f64,
+    /// The servo's torque limit [N·m].
+    pub torque_limit_nm: f64,
+    /// The torque-driven plant's `natural_frequency[1]`, the coupled hub and link's first
+    /// mode, which the PPF filter is tuned to [Hz].
+    pub natural_frequency_hz: f64,
+    /// The fastest servo the design check lets run, min(4ζ, (J_N/J)/ζ)/(2π·T) [Hz].
+    pub bandwidth_bound_hz: f64,
 }
 
 /// Study 9's results.
@@ -102,13 +133,21 @@ pub struct ServoResults {
     pub inertia_kg_m2: f64,
     /// The servo FMU's default torque limit, that of the runs without a rotor [N·m].
     pub torque_limit_nm: f64,
+    /// The servo FMU's default damping ratio ζ, that of every run [1].
+    pub damping_ratio: f64,
     /// The rotor of the second sweep [kg·m²]; its torque limit is the default scaled by the
     /// inertia, (rotor + J)/J, the same margin over the rigid-body torque.
     pub rotor_inertia_kg_m2: f64,
-    /// The first natural frequency the PPF filter is tuned to [Hz].
-    pub ppf_frequency_hz: f64,
-    /// Without PPF, then with it, each over [`BANDWIDTHS`].
+    /// The bare hub, then the one with the rotor.
+    pub hubs: Vec<ServoHub>,
+    /// The prescribed-motion plant's first natural frequency, the clamped link's, which the
+    /// prescribed runs' PPF filter is tuned to [Hz].
+    pub prescribed_ppf_frequency_hz: f64,
+    /// The runs: per hub, without PPF then with it, each over the [`BANDWIDTHS`] the servo
+    /// accepted.
     pub rows: Vec<ServoRow>,
+    /// The designs the servo refused, in the same order.
+    pub refused: Vec<RefusedRow>,
     /// Without PPF, then with it.
     pub prescribed: Vec<PrescribedRow>,
 }
@@ -143,28 +182,37 @@ fn record(
     })
 }
 
-/// One servo run of (bandwidth [Hz], hub inertia [kg·m²], torque limit [N·m]) against the
-/// prescribed run with the same controller.
+/// One servo run at `bandwidth` [Hz] on `hub` against the prescribed run with the same PPF
+/// setting, or the servo's refusal of that design.
 fn servo_row(
     servo: &ServoSystem,
     set: &ParamSet,
-    (bandwidth, hub_inertia, limit): (f64, f64, f64),
-    controller: Option<Vec<(&'static str, Value)>>,
+    (bandwidth, hub): (f64, &ServoHub),
+    with_ppf: bool,
     prescribed: &PrescribedRow,
-) -> Result<ServoRow, String> {
-    let with_ppf = controller.is_some();
+) -> Result<Result<ServoRow, RefusedRow>, String> {
+    let (hub_inertia, limit) = (hub.hub_inertia_kg_m2, hub.torque_limit_nm);
     let tr = servo.run(&ServoCase {
         set,
         motion: SHOWCASE,
         bandwidth,
         hub_inertia,
         torque_limit: Some(limit),
-        controller,
+        high_frequency_inertia: hub.high_frequency_inertia_kg_m2,
+        controller: with_ppf.then(|| ppf(hub.natural_frequency_hz)),
         piezo_constant: D1,
         voltage_limit: V_MAX,
         duration: RUN_TIME,
         step: H,
     })?;
+    if let Some(message) = tr.refused {
+        return Ok(Err(RefusedRow {
+            bandwidth_hz: bandwidth,
+            hub_inertia_kg_m2: hub_inertia,
+            ppf: with_ppf,
+            message,
+        }));
+    }
     let name = format!(
         "servo_{}_{}_{bandwidth}hz",
         if hub_inertia > 0.0 { "rotor" } else { "bare" },
@@ -181,7 +229,7 @@ fn servo_row(
         .zip(&tr.reference)
         .map(|(a, r)| a - r)
         .collect();
-    Ok(ServoRow {
+    Ok(Ok(ServoRow {
         bandwidth_hz: bandwidth,
         hub_inertia_kg_m2: hub_inertia,
         torque_limit_nm: limit,
@@ -194,6 +242,53 @@ fn servo_row(
         strain_difference_of_peak: difference / prescribed.run.peak_abs_strain,
         failure: tr.failure.clone(),
         trace: tr,
+    }))
+}
+
+/// The hub of rotor `hub_inertia` [kg·m²] in torque mode: the plant FMU's link_inertia and
+/// coupled first frequency, the physics crate's J_N at the sample period, and the servo's
+/// bound for damping ratio `zeta` (the one `control_laws` checks against).
+fn hub(
+    system: &System,
+    set: &ParamSet,
+    (hub_inertia, torque_limit, zeta): (f64, f64, f64),
+) -> Result<ServoHub, String> {
+    let mut probe = system.plant.start(
+        "servo_hub_probe",
+        &[
+            ("model", Value::Integer(2)),
+            ("link_area_moment", Value::Real(set.link_area_moment)),
+            ("hub_drive", Value::Integer(2)),
+            ("hub_inertia", Value::Real(hub_inertia)),
+        ],
+        1.0,
+    )?;
+    let mut params = Parameters {
+        hub_drive: HubDrive::Torque,
+        hub_inertia,
+        ..Parameters::model_ii()
+    };
+    params.link.area_moment = set.link_area_moment;
+    let link = FlexibleLink::new(&params).map_err(|e| format!("servo study, hub: {e}"))?;
+    let j_n = link
+        .free_hub()
+        .ok_or("servo study: the torque-driven link has no free hub")?
+        .sampled_inertia(H);
+    let inertia = hub_inertia + probe.real("link_inertia")?;
+    let design = ServoParameters {
+        inertia,
+        damping_ratio: zeta,
+        sample_period: H,
+        high_frequency_inertia: j_n,
+        ..ServoParameters::default()
+    };
+    Ok(ServoHub {
+        hub_inertia_kg_m2: hub_inertia,
+        servo_inertia_kg_m2: inertia,
+        high_frequency_inertia_kg_m2: j_n,
+        torque_limit_nm: torque_limit,
+        natural_frequency_hz: probe.real("natural_frequency[1]")?,
+        bandwidth_bound_hz: design.stability_limit() / (2.0 * PI * H),
     })
 }
 
@@ -206,7 +301,7 @@ pub(super) fn run(
     let set = &sets[TABLE1];
     let servo = ServoSystem::open(system, beside)?;
     let f1 = system.plant_f1(set)?;
-    let torque_limit = servo.torque_limit()?;
+    let (torque_limit, zeta) = servo.defaults()?;
     let inertia = system
         .plant
         .start(
@@ -236,18 +331,19 @@ pub(super) fn run(
             strain: tr.strain,
         });
     }
-    let mut rows = Vec::new();
     let rotor_limit = torque_limit * (ROTOR_INERTIA + inertia) / inertia;
-    for (hub_inertia, limit) in [(0.0, torque_limit), (ROTOR_INERTIA, rotor_limit)] {
+    let hubs = [(0.0, torque_limit), (ROTOR_INERTIA, rotor_limit)]
+        .into_iter()
+        .map(|(j_h, limit)| hub(system, set, (j_h, limit, zeta)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let (mut rows, mut refused) = (Vec::new(), Vec::new());
+    for h in &hubs {
         for (p, with_ppf) in [false, true].into_iter().enumerate() {
             for bandwidth in BANDWIDTHS {
-                rows.push(servo_row(
-                    &servo,
-                    set,
-                    (bandwidth, hub_inertia, limit),
-                    with_ppf.then(|| ppf(f1)),
-                    &prescribed[p],
-                )?);
+                match servo_row(&servo, set, (bandwidth, h), with_ppf, &prescribed[p])? {
+                    Ok(row) => rows.push(row),
+                    Err(r) => refused.push(r),
+                }
             }
         }
     }
@@ -257,197 +353,12 @@ pub(super) fn run(
         run_time_s: RUN_TIME,
         inertia_kg_m2: inertia,
         torque_limit_nm: torque_limit,
+        damping_ratio: zeta,
         rotor_inertia_kg_m2: ROTOR_INERTIA,
-        ppf_frequency_hz: f1,
+        hubs,
+        prescribed_ppf_frequency_hz: f1,
         rows,
+        refused,
         prescribed,
     })
-}
-
-/// Writes study 9's section: the table, the plot and the stiffest servo against the prescribed
-/// move.
-pub(super) fn write(results: &ServoResults, report: &mut Report) {
-    let _ = write!(
-        report,
-        "## 9. The motor in the loop: a position servo on the torque-driven hub\n\n\
-         The {} ({} set) tracked by `ServoMotor.fmu` instead of imposed: `MotionProfile.fmu`'s \
-         θ_r, θ̇_r and θ̈_r (its mean over the coming step) are the servo's references, its \
-         `motor_torque` is the plant's `drive_torque` in torque mode (`hub_drive` = 2), and \
-         the plant's `motor_angle` and `motor_speed` close the servo's loop, all in the same \
-         communication point (the servo's torque depends directly on them), at 1 ms \
-         (`systems/FlexibleLinkServo.toml` is this loop at 2 Hz). PD plus rigid-inertia \
-         feedforward, J = the plant's `link_inertia` = {:.4e} kg·m², ζ = the FMU's default, \
-         |τ| ≤ {} N·m; with PPF: the showcase's filter (ωf = ω₁ = {:.3} Hz, ζf = 0.5, \
-         Gp = 2000 N·m), d₁ = {D1} N·m/V, |E| ≤ {V_MAX} V. Each run lasts {} s. *Tracking \
-         error*: max |θ − θ_r| at the communication points; *torque saturated*: time at the \
-         servo's limit (`run_metrics::saturation_time`); the strain figures as in study 7 \
-         (docs/METRICS.md); *Δε vs prescribed*: max |ε − ε_prescribed| over the run as a \
-         fraction of the prescribed run's peak, the prescribed run being the same move imposed \
-         on the hub (`hub_drive` = 1) with the same PPF setting.\n\n",
-        results.motion,
-        results.set,
-        results.inertia_kg_m2,
-        results.torque_limit_nm,
-        results.ppf_frequency_hz,
-        results.run_time_s,
-    );
-    let mut t = Table::new(&[
-        "rotor [kg·m²]",
-        "PPF",
-        "servo [Hz]",
-        "limit [N·m]",
-        "tracking error [mrad]",
-        "peak hub torque [N·m]",
-        "peak motor torque [N·m]",
-        "torque saturated [s]",
-        "peak |ε| [µε]",
-        "residual RMS [µε]",
-        "2% settling [s]",
-        "Δε vs prescribed",
-    ]);
-    let on_off = |p: bool| if p { "PPF" } else { "none" };
-    let strain_cells = |run: &RunFigures| {
-        [
-            fmt(us(run.peak_abs_strain), 1),
-            fmt_opt(run.residual_rms_strain.map(us), 2, "—"),
-            fmt_opt(run.settling_time_s, 2, &format!("> {}", results.run_time_s)),
-        ]
-    };
-    for r in &results.rows {
-        let mut cells = vec![
-            format!("{}", r.hub_inertia_kg_m2),
-            on_off(r.ppf).into(),
-            format!("{}", r.bandwidth_hz),
-            fmt(r.torque_limit_nm, 2),
-            fmt(r.tracking_error_rad * 1e3, 2),
-            fmt(r.peak_hub_torque_nm, 4),
-            fmt(r.peak_motor_torque_nm, 4),
-            fmt(r.torque_saturation_time_s, 3),
-        ];
-        cells.extend(strain_cells(&r.run));
-        cells.push(format!("{:.2e}", r.strain_difference_of_peak));
-        t.row(cells);
-    }
-    for p in &results.prescribed {
-        let mut cells = vec![
-            "—".into(),
-            on_off(p.ppf).into(),
-            "prescribed".into(),
-            "—".into(),
-            "0".into(),
-            format!("{} (rigid J·θ̈)", fmt(p.rigid_torque_nm, 4)),
-            "—".into(),
-            "—".into(),
-        ];
-        cells.extend(strain_cells(&p.run));
-        cells.push("0".into());
-        t.row(cells);
-    }
-    report.table("9. Servo bandwidth on the showcase move", &t);
-    let _ = write!(
-        report,
-        "Rotor 0 is the plant's default, a hub with no inertia of its own, so that J is the \
-         link's alone; rotor {} kg·m² adds a motor rotor of that inertia to the plant \
-         (`hub_inertia`) and to the servo's J, the torque limit scaled with J. The reading of \
-         a run whose torque sits at its limit for most of it: a limit cycle, the sampled PD \
-         acting at high frequency on what inertia the hub has, which without a rotor is only \
-         that of the beam next to the axis.\n\n",
-        results.rotor_inertia_kg_m2
-    );
-    let failures: Vec<String> = results
-        .rows
-        .iter()
-        .filter_map(|r| {
-            r.failure.as_ref().map(|f| {
-                format!(
-                    "rotor {}, {} Hz, {}: {f}",
-                    r.hub_inertia_kg_m2,
-                    r.bandwidth_hz,
-                    on_off(r.ppf)
-                )
-            })
-        })
-        .collect();
-    if !failures.is_empty() {
-        let _ = write!(report, "Runs cut short: {}.\n\n", failures.join("; "));
-    }
-    let mut panels = Vec::new();
-    let t_max = SHOWCASE.duration + 2.0;
-    let prescribed = results.prescribed.iter().find(|p| p.ppf);
-    for hub in [0.0, results.rotor_inertia_kg_m2] {
-        let mut angle = Panel::new(
-            format!("tracking error θ − θ_r with PPF, rotor {hub} kg·m²"),
-            "time t [s]",
-            "θ − θ_r [mrad]",
-        );
-        let mut strain = Panel::new(
-            format!("gauge strain with PPF, rotor {hub} kg·m²"),
-            "time t [s]",
-            "ε [µε]",
-        );
-        let rows = results
-            .rows
-            .iter()
-            .filter(|r| r.ppf && r.hub_inertia_kg_m2 == hub);
-        for (i, r) in rows.enumerate() {
-            let tr = &r.trace;
-            let error: Vec<f64> = tr
-                .angle
-                .iter()
-                .zip(&tr.reference)
-                .map(|(a, b)| a - b)
-                .collect();
-            let label = format!("{} Hz", r.bandwidth_hz);
-            angle.series.push(Series::line(
-                label.clone(),
-                xy(&tr.t, &error, 1e3, t_max),
-                PALETTE[i % PALETTE.len()],
-            ));
-            strain.series.push(Series::line(
-                label,
-                xy(&tr.t, &tr.strain, 1e6, t_max),
-                PALETTE[i % PALETTE.len()],
-            ));
-        }
-        if let (Some(p), Some(first)) = (prescribed, results.rows.first()) {
-            strain.series.push(
-                Series::line(
-                    "prescribed",
-                    xy(&first.trace.t, &p.strain, 1e6, t_max),
-                    GREY,
-                )
-                .dashed(),
-            );
-        }
-        panels.push(angle);
-        panels.push(strain);
-    }
-    report.plot("servo.png", panels, 1100, 1400);
-    let _ = write!(
-        report,
-        "![servo](servo.png)\n\nThe stiffest servo ({} Hz) against the prescribed move:\n\n",
-        BANDWIDTHS[BANDWIDTHS.len() - 1]
-    );
-    let stiffest = BANDWIDTHS[BANDWIDTHS.len() - 1];
-    for r in results.rows.iter().filter(|r| r.bandwidth_hz == stiffest) {
-        let Some(p) = results.prescribed.iter().find(|p| p.ppf == r.ppf) else {
-            continue;
-        };
-        let _ = writeln!(
-            report,
-            "- rotor {} kg·m², {}: tracks within {} mrad, the torque at its limit for {} s; \
-             the strain within {:.2e} of the prescribed run's peak ({} µε against {} µε; \
-             residual RMS {} µε against {} µε).",
-            r.hub_inertia_kg_m2,
-            if r.ppf { "with PPF" } else { "without PPF" },
-            fmt(r.tracking_error_rad * 1e3, 3),
-            fmt(r.torque_saturation_time_s, 3),
-            r.strain_difference_of_peak,
-            fmt(us(r.run.peak_abs_strain), 1),
-            fmt(us(p.run.peak_abs_strain), 1),
-            fmt_opt(r.run.residual_rms_strain.map(us), 3, "—"),
-            fmt_opt(p.run.residual_rms_strain.map(us), 3, "—"),
-        );
-    }
-    let _ = writeln!(report);
 }
