@@ -5,7 +5,7 @@ from the Rust crate `run-metrics` the demo uses; and the figures of the studies 
 is written from the same results, so nothing here parses report.md).
 
 Every run of studies 3, 4, 5 (every fifth gain), 7 (the comparison and the authority sweep) and
-9 (the servo runs and the prescribed move) is recomputed; each figure must agree to 1e-12 relative (the two sum the squares in the same order,
+9 (the servo runs the design check accepted and the prescribed move) is recomputed; each figure must agree to 1e-12 relative (the two sum the squares in the same order,
 so in practice they agree exactly).
 """
 
@@ -105,8 +105,10 @@ def test_every_study_is_in_the_results(demo):
         counts[label.split()[0]] += 1
     # 2 profiles × 2 sets × 2 models; 2 sets × (1 + 2 drivers × 3 gains); 2 drivers × 7 gains;
     # 2 sets × 2 moves × 6 laws; 2 sets × 2 rules × 10 factors; the sweep's open loop per set;
-    # 2 hubs × 2 PPF settings × 5 servo bandwidths; the prescribed move with and without PPF.
-    assert counts == {"3": 8, "4": 14, "5": 14, "7": 24, "7b": 40, "7o": 2, "9": 20, "9p": 2}, counts
+    # 2 hubs × 2 PPF settings × 5 servo bandwidths less the bare hub's 10, 20 and 50 Hz the
+    # servo refuses (its bound is 6.18 Hz there); the prescribed move with and without PPF.
+    assert counts == {"3": 8, "4": 14, "5": 14, "7": 24, "7b": 40, "7o": 2, "9": 14, "9p": 2}, counts
+    assert len(results["study9"]["refused"]) == 6
 
 
 def test_python_metrics_recompute_every_figure_of_every_study(demo):
@@ -115,7 +117,30 @@ def test_python_metrics_recompute_every_figure_of_every_study(demo):
     for label, run in _runs(results):
         _check_run(out, run, label)
         checked += 1
-    assert checked == 124
+    assert checked == 118
+
+
+def test_study9_runs_exactly_the_designs_below_the_servo_s_bound(demo):
+    """The sampled loop's bound ωb·T < min(4ζ, (J_N/J)/ζ), recomputed here from each hub's J and
+    J_N and the servo's ζ: every run lies below it, every refusal at or above it and names the
+    instability; and the PPF frequencies: each hub's coupled first mode against the clamped one."""
+    _, results = demo
+    s9 = results["study9"]
+    zeta, period = s9["damping_ratio"], 1e-3
+    for hub in s9["hubs"]:
+        ratio = hub["high_frequency_inertia_kg_m2"] / hub["servo_inertia_kg_m2"]
+        bound = min(4 * zeta, ratio / zeta) / (2 * math.pi * period)
+        assert hub["bandwidth_bound_hz"] == pytest.approx(bound, rel=REL)
+        mine = lambda r: r["hub_inertia_kg_m2"] == hub["hub_inertia_kg_m2"]
+        assert all(r["bandwidth_hz"] < bound for r in s9["rows"] if mine(r))
+        refused = [r for r in s9["refused"] if mine(r)]
+        assert all(r["bandwidth_hz"] >= bound and "unstable" in r["message"] for r in refused)
+        assert all(r["failure"] is None for r in s9["rows"] if mine(r))
+    # The torque-driven bare hub's link rings at the coupled frequency, far above the clamped one
+    # the prescribed runs' filter keeps; a heavy rotor brings it back near the clamped one.
+    bare, rotor = s9["hubs"]
+    assert bare["natural_frequency_hz"] > 2.5 * s9["prescribed_ppf_frequency_hz"]
+    assert rotor["natural_frequency_hz"] == pytest.approx(s9["prescribed_ppf_frequency_hz"], rel=0.02)
 
 
 def test_study_figures_derived_from_the_runs_agree(demo):

@@ -154,10 +154,12 @@ pub(super) fn write(results: &ServoResults, report: &mut Report) {
         report,
         "Rotor 0 is the plant's default, a hub with no inertia of its own, so that J is the \
          link's alone; rotor {} kg·m² adds a motor rotor of that inertia to the plant \
-         (`hub_inertia`) and to the servo's J, the torque limit scaled with J. The reading of \
-         a run whose torque sits at its limit for most of it: a limit cycle, the sampled PD \
-         acting at high frequency on what inertia the hub has, which without a rotor is only \
-         that of the beam next to the axis: the design check now refuses those bandwidths.\n\n",
+         (`hub_inertia`) and to the servo's J, the torque limit scaled with J. Without a rotor \
+         the hub presents at the sampling rate only J_N, about the inertia of the beam next to \
+         the axis (the rest lags behind between samples); a loop faster than the bound would \
+         be a limit cycle at the torque limit, the sampled PD acting at high frequency on J_N, \
+         which is why the servo refuses it. The PPF filter follows the hub: the bare hub's \
+         link rings at the coupled frequency, far above the clamped one.\n\n",
         results.rotor_inertia_kg_m2
     );
     if let Some(r) = results.refused.first() {
@@ -238,7 +240,8 @@ pub(super) fn write(results: &ServoResults, report: &mut Report) {
     report.plot("servo.png", panels, 1100, 1400);
     let _ = write!(
         report,
-        "![servo](servo.png)\n\nThe stiffest servo ({} Hz) against the prescribed move:\n\n",
+        "![servo](servo.png)\n\nThe stiffest servo ({} Hz) against the prescribed move, on \
+         the hubs whose design check accepts it:\n\n",
         BANDWIDTHS[BANDWIDTHS.len() - 1]
     );
     let stiffest = BANDWIDTHS[BANDWIDTHS.len() - 1];
