@@ -56,8 +56,8 @@ enum Commands {
     /// Builds target/fmu/*.fmu (as `cargo fmu build`), then runs the `flexible-link-studies`
     /// binary on them, which opens them as an FMI master does and runs: 1 modes, 2 free
     /// vibration and FFT, 3 the 90° move, 4 P control, 5 gain study, 6 Campbell diagram,
-    /// 7 controllers, 8 the paper's P-control cut. Writes CSV files, PNG plots, report.md and
-    /// results.json.
+    /// 7 controllers, 8 the paper's P-control cut, 9 the servo-driven hub
+    /// (FlexibleLinkServo). Writes CSV files, PNG plots, report.md and results.json.
     ///
     /// The plots' font: DEMO_FONT names a TrueType file (default: Debian's fonts-dejavu-core
     /// DejaVuSans.ttf).
