@@ -14,25 +14,17 @@ import math
 import os
 import shutil
 import tempfile
-from ctypes import byref, c_double, c_uint
+from ctypes import c_double, c_uint
 from pathlib import Path
 
 import fmpy
 import numpy as np
 import pandas as pd
-from fmpy import calloc, free
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    fmi2True,
-)
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave, fmi2True
 from fmpy.model_description import ModelDescription, ScalarVariable
 
+from . import fmilog
 from .bundle import FMU_VARIABLE, PLANT_FMU, locate, missing_file_message
 from .protocols import Controller, Move
 
@@ -133,13 +125,9 @@ class PlantInstance:
             text = lambda b: b.decode("utf-8", "replace") if b else ""  # noqa: E731
             self.messages.append((status, text(category), text(message)))
 
-        # Kept on the instance: the C side calls them until fmi2FreeInstance.
-        self._log = fmi2CallbackLoggerTYPE(log)
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = self._log
-        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(self._callbacks))  # formats the variadic message
+        # Kept on the instance: the C side uses them until fmi2FreeInstance. Through fmilog,
+        # not a proxy of its own: fmpy's proxy is process-wide (see fmilog).
+        self._callbacks = fmilog.callbacks(log)
         md = plant.md
         self.fmu = FMU2Slave(
             guid=md.guid,

@@ -6,22 +6,14 @@ it with `cargo fmu build` before pytest runs, and the fixture packs it itself if
 
 import os
 import subprocess
-from ctypes import byref
 from pathlib import Path
 
 import fmpy
 import numpy as np
 import pytest
-from fmpy import calloc, free
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave
 
+from flexlink_piezo import fmilog
 from flexlink_piezo.moves import CycloidalMove
 
 REPO = Path(__file__).resolve().parents[2]
@@ -94,13 +86,10 @@ class Slave:
             text = lambda b: b.decode("utf-8", "replace") if b else ""
             self.messages.append((status, text(category), text(message)))
 
-        # Kept as attributes: ctypes callbacks must outlive the instance.
-        self._log = fmi2CallbackLoggerTYPE(log)
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = self._log
-        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(self._callbacks))  # formats the variadic message as C masters do
+        # Kept as an attribute: ctypes callbacks must outlive the instance. Through the
+        # package's fmilog, never a proxy of its own: fmpy's proxy is process-wide, and one
+        # registered per Slave would dangle once the Slave is collected (see fmilog).
+        self._callbacks = fmilog.callbacks(log)
 
         self.fmu = FMU2Slave(
             guid=md.guid if guid is None else guid,

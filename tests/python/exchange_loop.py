@@ -10,21 +10,12 @@ time events (fmi2NewDiscreteStates' nextEventTime), where the loop stops the int
 both FMUs update, passes the value after the jump and restarts CVode.
 """
 
-from ctypes import byref
-
 import fmpy
 import numpy as np
-from fmpy import calloc, free
-from fmpy.fmi2 import (
-    FMU2Model,
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Model, FMU2Slave
 from fmpy.sundials import CVodeSolver
+
+from flexlink_piezo import fmilog
 
 
 class Instance:
@@ -41,11 +32,8 @@ class Instance:
         def log(_env, _instance, status, _category, message):
             self.messages.append((status, message.decode("utf-8", "replace")))
 
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = fmi2CallbackLoggerTYPE(log)
-        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(self._callbacks))
+        # fmpy's message proxy is process-wide: registered through fmilog only (see there).
+        self._callbacks = fmilog.callbacks(log)
         unzipped = fmpy.extract(str(path), str(tmp_dir / f"{name}-{kind}"))
         cls = FMU2Model if kind == "me" else FMU2Slave
         identifier = (md.modelExchange if kind == "me" else md.coSimulation).modelIdentifier
