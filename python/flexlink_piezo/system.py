@@ -113,13 +113,19 @@ class Unit:
         for key, value in values.items():
             set_value(f, self.variables[key], value)
         f.exitInitializationMode()
+        self._initialised = True
+
+    _initialised = False
 
     def close(self) -> None:
-        """Frees the instance and deletes the unpacked files."""
-        try:
-            self.fmu.terminate()
-        except Exception:  # noqa: BLE001 - an instance in fmi2Error cannot terminate
-            pass
+        """Terminates the instance if it was initialised, frees it, deletes the unpacked files."""
+        # fmi2Terminate is not allowed before initialisation (a unit made before another
+        # refused its parameters): the FMU would refuse it with an error message.
+        if self._initialised:
+            try:
+                self.fmu.terminate()
+            except Exception:  # noqa: BLE001 - an instance in fmi2Error cannot terminate
+                pass
         self.fmu.freeInstance()
         shutil.rmtree(self._dir, ignore_errors=True)
 
