@@ -1,25 +1,25 @@
-"""FMI 2.0 logger callbacks of one instance each, through fmpy's one message-formatting proxy.
+"""FMI 2.0 logger callbacks of one instance each, independent of fmpy's message proxy.
 
 fmi2CallbackLogger is variadic, which a ctypes callback cannot be, so fmpy's logging library
 (`fmpy.logging.addLoggerProxy`) puts a C function in the callbacks struct that formats the
 message and passes it on to the Python callback the struct held. That library keeps the
 Python callback in one process-wide variable: every call of `addLoggerProxy` redirects every
 struct proxied before, fmpy's own default callbacks (what `FMU2Slave.instantiate()` uses)
-included. A callback made per instance and registered there dangles once that instance is
-collected, and the next message of any instance in the process — an fmi2Error refused by an
-FMU instantiated with fmpy's defaults, say — calls freed memory (a segmentation fault, or a
-message silently lost if the memory is not reused yet).
+included. A callback made per instance and registered there (as `fmpy.simulate_fmu` does
+with its `logger` argument) dangles once it is collected, and the next message of any
+proxied instance in the process — an fmi2Error refused by an FMU instantiated with fmpy's
+defaults, say — calls freed memory: a segmentation fault, or a message silently lost if the
+memory is not reused yet.
 
-So the proxy is registered once, here, with one callback that lives as long as the process
-and routes each message by the componentEnvironment the struct carries: to the function
-`callbacks(log)` registered for it, or, for fmpy's defaults (environment NULL), to fmpy's own
-printer, as before. Nothing else in the process should call `addLoggerProxy`.
+So `callbacks` does not use the proxy: its logger is a ctypes callback of the five fixed
+arguments, kept alive by the struct. That is exact for this project's FMUs, whose glue
+passes every message as a format string with no conversion (each `%` doubled) and no
+variadic argument; the doubling is undone here. `repoint_fmpy_proxy` puts fmpy's proxy
+back on a printer that lives as long as the process, after fmpy code that redirected it.
 """
 
 from __future__ import annotations
 
-import itertools
-import weakref
 from ctypes import byref
 from typing import Callable
 
@@ -34,42 +34,34 @@ from fmpy.logging import addLoggerProxy
 #: A logger: (environment, instance name, status, category, message), the strings as bytes.
 Log = Callable[[int | None, bytes | None, int, bytes | None, bytes | None], None]
 
-#: The logger of each live struct, by the componentEnvironment it carries.
-_LOGGERS: dict[int, Log] = {}
-_NEXT = itertools.count(1)
 
+def callbacks(log: Log) -> fmi2CallbackFunctions:
+    """Callbacks whose logger hands `log` each message of one of this project's FMUs.
 
-def _route(env, instance, status, category, message):
-    log = _LOGGERS.get(env or 0)
-    if log is None:
-        printLogMessage(env, instance, status, category, message)
-    else:
-        log(env, instance, status, category, message)
-
-
-# Module globals: the one callback the proxy calls must outlive every instance.
-_ROUTE = fmi2CallbackLoggerTYPE(_route)
-_PROXIED = fmi2CallbackFunctions()
-_PROXIED.logger = _ROUTE
-addLoggerProxy(byref(_PROXIED))
-
-
-class Callbacks(fmi2CallbackFunctions):
-    """An fmi2CallbackFunctions for one instance (a Python subclass, so it can be watched by
-    a weak reference: its logger is unregistered when it is collected)."""
-
-
-def callbacks(log: Log) -> Callbacks:
-    """Callbacks whose logger hands `log` each message formatted (as C masters print it).
-
-    Keep the result until fmi2FreeInstance; fmpy's calloc and free allocate.
+    Keep the result until fmi2FreeInstance (it keeps the ctypes callback alive); fmpy's
+    calloc and free allocate.
     """
-    key = next(_NEXT)
-    c = Callbacks()
-    c.logger = _PROXIED.logger  # the proxy's C function, which calls _route
+
+    def unescape(env, instance, status, category, message):
+        # The glue's format strings print as themselves with `%%` read as `%`.
+        text = message.replace(b"%%", b"%") if message else message
+        log(env, instance, status, category, text)
+
+    c = fmi2CallbackFunctions()
+    c.logger = fmi2CallbackLoggerTYPE(unescape)
     c.allocateMemory = defaultCallbacks.allocateMemory
     c.freeMemory = defaultCallbacks.freeMemory
-    c.componentEnvironment = key
-    _LOGGERS[key] = log
-    weakref.finalize(c, _LOGGERS.pop, key, None)
     return c
+
+
+# A module global: the printer the proxy is pointed back at must outlive every instance.
+_PRINT = fmi2CallbackLoggerTYPE(printLogMessage)
+
+
+def repoint_fmpy_proxy() -> None:
+    """Points fmpy's process-wide message proxy back at fmpy's printer (what instances made
+    with fmpy's default callbacks log through), e.g. after `fmpy.simulate_fmu(logger=…)`
+    left it on that call's callback, which is freed once the call returns."""
+    target = fmi2CallbackFunctions()
+    target.logger = _PRINT
+    addLoggerProxy(byref(target))

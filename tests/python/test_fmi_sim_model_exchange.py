@@ -23,6 +23,7 @@ import pytest
 from fmpy.util import read_csv
 
 from conftest import H
+from flexlink_piezo import fmilog
 from flexlink_piezo.moves import BangBangMove
 from test_every_fmu import packed  # noqa: F401 (a fixture)
 from test_model_exchange_events import SHOWCASE, corner_table
@@ -103,11 +104,16 @@ def test_fmi_sim_model_exchange_stops_with_an_error_where_euler_diverges(fmi_sim
     assert done.returncode != 0, "Euler at 0.1 ms ran through: the tenth mode did not diverge?"
     # fmi-sim does not show the FMU's log: fmpy's Euler at the same step does.
     messages = []
-    with pytest.raises(Exception, match="fmi2SetContinuousStates"):
-        fmpy.simulate_fmu(str(fmu_file), fmi_type="ModelExchange", solver="Euler",
-                          step_size=1e-4, output_interval=1e-4, stop_time=STOP,
-                          input=read_csv(str(table)),
-                          logger=lambda _c, _n, status, _cat, m: messages.append((status, m)))
+    try:
+        with pytest.raises(Exception, match="fmi2SetContinuousStates"):
+            fmpy.simulate_fmu(str(fmu_file), fmi_type="ModelExchange", solver="Euler",
+                              step_size=1e-4, output_interval=1e-4, stop_time=STOP,
+                              input=read_csv(str(table)),
+                              logger=lambda _c, _n, status, _cat, m: messages.append((status, m)))
+    finally:
+        # simulate_fmu left fmpy's process-wide proxy on its logger, freed when it returned:
+        # the next message of an instance on fmpy's default callbacks would call freed memory.
+        fmilog.repoint_fmpy_proxy()
     refusals = [m.decode() for status, m in messages if status == 3]
     assert any(m.startswith("fmi2SetContinuousStates") and "exceeds the link's length" in m
                for m in refusals), refusals

@@ -1,7 +1,8 @@
 """flexlink_piezo.fmilog: FMU messages reach the logger of the instance that sent them, and an
 instance made with fmpy's default callbacks still logs after instances with their own logger
-were freed (fmpy's message proxy is process-wide: a per-instance callback registered there
-left it pointing at freed memory, and the next message crashed the process)."""
+were freed and after `fmpy.simulate_fmu(logger=…)` (fmpy's message proxy is process-wide: a
+per-instance callback registered there leaves it pointing at freed memory, and the next
+message crashes the process)."""
 
 import subprocess
 import sys
@@ -19,8 +20,9 @@ import gc, sys
 import fmpy
 from fmpy.fmi2 import FMU2Slave
 import flexlink_piezo as fl
+from flexlink_piezo import fmilog
 
-plant_fmu, controller_fmu, tmp = sys.argv[1:]
+plant_fmu, controller_fmu, tmp = sys.argv[1:4]
 for _ in range(3):  # instances with a logger of their own, made and collected
     plant = fl.Plant(plant_fmu)
     with plant.instance("plant") as inst:
@@ -28,6 +30,10 @@ for _ in range(3):  # instances with a logger of their own, made and collected
     plant.close()
     del inst, plant
     gc.collect()
+fmpy.simulate_fmu(controller_fmu, stop_time=0.01, logger=lambda *message: None)
+gc.collect()
+if "--no-repoint" not in sys.argv:
+    fmilog.repoint_fmpy_proxy()  # simulate_fmu left the proxy on its freed logger
 md = fmpy.read_model_description(controller_fmu)
 unzipdir = fmpy.extract(controller_fmu, unzipdir=tmp)
 fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
