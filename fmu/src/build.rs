@@ -413,7 +413,12 @@ mod tests {
         );
         assert_eq!(entries[0].data, md3_text.as_bytes());
         let page = String::from_utf8(entries[2].data.clone()).unwrap();
-        assert!(page.contains("FMI 3.0 Co-Simulation FMU") && !page.contains("FMI 2.0"));
+        // The plant declares both interfaces, and the page names the version it is packed as.
+        assert!(
+            page.contains("FMI 3.0 Co-Simulation and Model Exchange FMU")
+                && !page.contains("FMI 2.0"),
+            "{page}"
+        );
     }
 
     #[test]
