@@ -13,8 +13,8 @@
 use std::collections::HashSet;
 use std::fmt::Write as _;
 
+use crate::description::{ModelDescription, Variable};
 use crate::guid::{blank_guid, content_guid};
-use crate::reader::{ModelDescription, Variable};
 
 /// Parses `xml` and checks what the FMI glue relies on: FMI 2.0, Co-Simulation (and Model
 /// Exchange under the same model identifier, if declared, with its continuous states and event

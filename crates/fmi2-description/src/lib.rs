@@ -1,7 +1,9 @@
-//! The project's one reader of FMI 2.0 `modelDescription.xml` files.
+//! The project's one reader of FMI 2.0 and FMI 3.0 `modelDescription.xml` files.
 //!
-//! - [`reader`]: parses a description ([`ModelDescription`], quick-xml) for the packer, the
-//!   generated documentation and the demo;
+//! - [`description`]: what a description says ([`ModelDescription`], its variables, units and
+//!   model structure);
+//! - [`reader`]: parses a description into it (quick-xml) for the packer, the generated
+//!   documentation and the demo;
 //! - [`guid`]: the content GUID, a hash of the description with its guid value blanked, so the
 //!   GUID changes exactly when the interface does;
 //! - [`codegen`]: the Rust source each FMU's build script writes from its description: the
@@ -18,6 +20,7 @@
 
 pub mod build_script;
 pub mod codegen;
+pub mod description;
 pub mod fmi3;
 pub mod guid;
 pub mod reader;
@@ -26,8 +29,8 @@ pub use build_script::{
     check_model_identifier, generate_checked, manifest_model_identifier, write_model_description,
 };
 pub use codegen::{check_for_export, generate};
-pub use fmi3::{check_fmi3, fmi3_model_description, generate_fmi3};
-pub use guid::{blank_guid, content_guid};
-pub use reader::{
+pub use description::{
     DefaultExperiment, DescriptionError, ModelDescription, UnitDefinition, Unknown, Variable,
 };
+pub use fmi3::{check_fmi3, fmi3_model_description, generate_fmi3};
+pub use guid::{blank_guid, content_guid};

@@ -4,7 +4,7 @@
 use std::collections::{BTreeMap, HashSet};
 
 use super::{element, fmi3_type};
-use crate::reader::{ModelDescription, Variable};
+use crate::description::{ModelDescription, Variable};
 
 /// Checks that the FMI 3.0 description `fmi3` says what the FMI 2.0 description `fmi2` says:
 /// the same instantiation token, model identifier, units and Model Exchange directional

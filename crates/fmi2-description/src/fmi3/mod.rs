@@ -38,7 +38,7 @@ use std::fmt::Write as _;
 
 use quick_xml::escape::escape;
 
-use crate::reader::{ModelDescription, Variable};
+use crate::description::{ModelDescription, Variable};
 
 mod check;
 mod plan;

@@ -3,7 +3,7 @@
 
 use std::collections::HashSet;
 
-use crate::reader::{ModelDescription, Variable};
+use crate::description::{ModelDescription, Variable};
 
 /// One array variable of the FMI 3.0 description: the FMI 2.0 variables `first..first + len`
 /// (document positions) with value references `vr..vr + len`.

@@ -16,7 +16,7 @@
 //! reader can check by eye. No `quantity` is written, for the same reason: the FMI 2.0
 //! description does not say one.
 
-use crate::reader::{ModelDescription, Variable};
+use crate::description::{ModelDescription, Variable};
 
 /// The declared type of a Float64 variable of unit `unit`.
 pub(crate) fn type_name(unit: &str) -> &str {
