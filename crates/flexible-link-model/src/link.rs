@@ -7,7 +7,6 @@ use thiserror::Error;
 use super::actuator::PiezoPatch;
 use super::assembly::Beam;
 use super::free_hub::{FreeHub, TorqueExcitation};
-use super::hub;
 use super::integrator::{Excitation, ModalIntegrator};
 use super::mesh::Mesh;
 use super::modes::Modes;
@@ -16,6 +15,8 @@ use nalgebra::DVector;
 
 use super::sensor::{curvature_row, deflection_row, StrainGauge};
 use super::state::LinkState;
+
+mod load;
 
 /// The inputs over one communication interval: values at its start and their rates of change
 /// (zero rates = held constant, as a master that does not interpolate provides them).
@@ -357,67 +358,6 @@ impl FlexibleLink {
             motor_speed: self.state.motor_speed,
             actuator_moment: self.actuator_moment(voltage),
         }
-    }
-
-    /// J = ∫ρS x² dx: the rigid inertia of the clamp part, link and patch about the motor
-    /// axis [kg·m²].
-    pub fn link_inertia(&self) -> f64 {
-        self.beam.rigid_inertia
-    }
-
-    /// J − fᵀM⁻¹f: the inertia the hub feels for a jump of θ̈ at rest [kg·m²].
-    pub fn effective_inertia(&self) -> f64 {
-        hub::effective_inertia(&self.beam, &self.integrator)
-    }
-
-    /// The torque the shaft applies to the beam about the motor axis for the current state,
-    /// with θ̈ = `inputs.motor_acceleration` and the actuator's moment for
-    /// `inputs.actuator_voltage` now applied [N·m] (docs/MODEL.md, section Hub torque).
-    /// In torque mode it is the hub equation's τ − bθ̇ − J_h θ̈ (section Torque-driven hub).
-    pub fn hub_torque(&self, inputs: &Inputs) -> f64 {
-        if self.free_hub.is_some() {
-            let accel = self.hub_acceleration(inputs);
-            return self.motor_torque(inputs) - self.params.hub_inertia * accel;
-        }
-        hub::hub_torque(
-            &self.beam,
-            &self.integrator,
-            &self.state,
-            inputs.motor_acceleration,
-            self.actuator_moment(inputs.actuator_voltage),
-        )
-    }
-
-    /// The motor's torque: [`FlexibleLink::hub_torque`] plus `hub_inertia`·θ̈ [N·m]; in torque
-    /// mode the drive torque less the bearing's friction.
-    pub fn motor_torque(&self, inputs: &Inputs) -> f64 {
-        match &self.free_hub {
-            Some(_) => inputs.drive_torque - self.params.hub_friction * self.state.motor_speed,
-            None => self.hub_torque(inputs) + self.params.hub_inertia * inputs.motor_acceleration,
-        }
-    }
-
-    /// θ̈ [rad/s²]: the input when it is prescribed, else that of the coupled equations for
-    /// the current state and inputs (docs/MODEL.md, section Torque-driven hub).
-    pub fn hub_acceleration(&self, inputs: &Inputs) -> f64 {
-        match &self.free_hub {
-            Some(hub) => hub.acceleration(
-                &self.state,
-                inputs.drive_torque,
-                self.actuator_moment(inputs.actuator_voltage),
-            ),
-            None => inputs.motor_acceleration,
-        }
-    }
-
-    /// The coupled hub and beam in torque mode.
-    pub fn free_hub(&self) -> Option<&FreeHub> {
-        self.free_hub.as_ref()
-    }
-
-    /// The beam's angular momentum about the motor axis, θ̇ (J + δᵀM̃δ) + fᵀδ̇ [kg·m²/s].
-    pub fn angular_momentum(&self) -> f64 {
-        hub::angular_momentum(&self.beam, &self.integrator, &self.state)
     }
 
     /// Surface strain −(h/2)·v″(x) at any x on the beam for the current state.
