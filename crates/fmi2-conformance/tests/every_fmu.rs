@@ -87,6 +87,7 @@ suite!(
     model_exchange_null_pointers_and_non_finite_values,
     model_exchange_states,
     directional_derivatives,
+    fractional_steps,
 );
 
 /// Runs handle probe `n` on every FMU, each in a child process: this test binary again, told

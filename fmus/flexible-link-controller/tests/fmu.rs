@@ -51,24 +51,6 @@ fn steps_agree_with_the_library_and_the_strain_feeds_through() {
 }
 
 #[test]
-fn a_step_that_is_not_a_whole_number_of_samples_is_refused() {
-    let fmu = instance("fractional");
-    assert_eq!(fmu.initialise(&[]), OK);
-    assert_eq!(fmu.set_real(vr::STRAIN, 1e-4), OK);
-    let before = fmu.get_real(vr::ACTUATOR_VOLTAGE);
-    assert_eq!(fmu.step(0.0, 1.5e-3), ERROR);
-    let log = fmu.log();
-    assert!(log.contains("step 0.0015 s"), "{log}");
-    assert!(
-        log.contains("not a whole multiple of sample_period"),
-        "{log}"
-    );
-    // Refused, not failed: nothing changed and stepping goes on.
-    assert_eq!(fmu.get_real(vr::ACTUATOR_VOLTAGE), before);
-    assert_eq!(fmu.step(0.0, 1e-3), OK);
-}
-
-#[test]
 fn bad_parameters_are_refused_by_name() {
     let fmu = instance("nyquist");
     assert_eq!(fmu.initialise(&[(vr::PPF_FREQUENCY, 600.0)]), ERROR);

@@ -5,7 +5,7 @@
 //! handles) is the conformance suite's, crates/fmi2-conformance.
 
 use control_laws::{Servo, ServoInputs, ServoParameters};
-use fmi2_conformance::{in_process_functions, Fmu, Functions, ERROR, OK};
+use fmi2_conformance::{in_process_functions, Fmu, Functions, OK};
 use servo_motor::description::{vr, GUID};
 use servo_motor::*;
 use std::f64::consts::PI;
@@ -98,22 +98,4 @@ fn the_torque_stays_within_the_limit() {
         let torque = fmu.get_real(vr::MOTOR_TORQUE);
         assert_eq!(torque.abs(), 0.05, "{r} = {x}: {torque}");
     }
-}
-
-#[test]
-fn a_step_that_is_not_a_whole_number_of_samples_is_refused() {
-    let fmu = instance("fractional");
-    assert_eq!(fmu.initialise(&[]), OK);
-    assert_eq!(fmu.set_real(vr::REFERENCE_ANGLE, 0.1), OK);
-    let before = fmu.get_real(vr::MOTOR_TORQUE);
-    assert_eq!(fmu.step(0.0, 1.5e-3), ERROR);
-    let log = fmu.log();
-    assert!(log.contains("step 0.0015 s"), "{log}");
-    assert!(
-        log.contains("not a whole multiple of sample_period"),
-        "{log}"
-    );
-    // Refused, not failed: nothing changed and stepping goes on.
-    assert_eq!(fmu.get_real(vr::MOTOR_TORQUE), before);
-    assert_eq!(fmu.step(0.0, 1e-3), OK);
 }

@@ -9,6 +9,7 @@ pub mod access;
 pub mod directional;
 pub mod exchange;
 pub mod phase;
+pub mod sampled;
 pub mod state;
 pub mod threads;
 pub mod values;
@@ -60,6 +61,7 @@ pub const CASES: &[Case] = &[
         "directional_derivatives",
         directional::directional_derivatives,
     ),
+    ("fractional_steps", sampled::fractional_steps),
 ];
 
 /// Drives `f` from step `n0` for `count` steps of the description's step size, every Real
