@@ -42,6 +42,7 @@ pub mod directional;
 pub mod exchange;
 mod export;
 mod export_me;
+mod export_states;
 pub mod fmi3;
 pub mod functions;
 pub mod handles;
