@@ -35,8 +35,15 @@ pub trait Scalar: Copy + Display {
         let _ = (v, x);
         Ok(())
     }
-    /// The getter for this type, through the model's field table.
-    fn get<M: Model>(m: &mut M, ctx: &Context, v: &'static Variable) -> Outcome<Self>;
+    /// The getter for this type, through the model's field table. `outputs` holds the
+    /// model's outputs once one Real output of the call has asked for them, so that a call
+    /// reading many outputs computes them once.
+    fn get<M: Model>(
+        m: &mut M,
+        ctx: &Context,
+        v: &'static Variable,
+        outputs: &mut Option<M::Outputs>,
+    ) -> Outcome<Self>;
     /// The setter for this type, through the model's field table (all or none).
     fn set<M: Model>(m: &mut M, ctx: &Context, values: &[(&'static Variable, Self)]) -> Outcome;
 }
@@ -64,8 +71,13 @@ impl Scalar for f64 {
         }
         Ok(())
     }
-    fn get<M: Model>(m: &mut M, ctx: &Context, v: &'static Variable) -> Outcome<f64> {
-        table::get_real(m, ctx, v)
+    fn get<M: Model>(
+        m: &mut M,
+        ctx: &Context,
+        v: &'static Variable,
+        outputs: &mut Option<M::Outputs>,
+    ) -> Outcome<f64> {
+        table::get_real(m, ctx, v, outputs)
     }
     fn set<M: Model>(m: &mut M, ctx: &Context, values: &[(&'static Variable, f64)]) -> Outcome {
         table::set_reals(m, ctx, values)
@@ -85,7 +97,12 @@ impl Scalar for i32 {
         // Every i32 is exact in an f64, so the comparison is the Integer one.
         v.check_bounds(f64::from(x))
     }
-    fn get<M: Model>(m: &mut M, ctx: &Context, v: &'static Variable) -> Outcome<i32> {
+    fn get<M: Model>(
+        m: &mut M,
+        ctx: &Context,
+        v: &'static Variable,
+        _: &mut Option<M::Outputs>,
+    ) -> Outcome<i32> {
         table::get_integer(m, ctx, v)
     }
     fn set<M: Model>(m: &mut M, ctx: &Context, values: &[(&'static Variable, i32)]) -> Outcome {
@@ -106,7 +123,12 @@ impl Scalar for bool {
     fn check_set(_: &Variable, _: bool) -> Outcome {
         Ok(())
     }
-    fn get<M: Model>(m: &mut M, ctx: &Context, v: &'static Variable) -> Outcome<bool> {
+    fn get<M: Model>(
+        m: &mut M,
+        ctx: &Context,
+        v: &'static Variable,
+        _: &mut Option<M::Outputs>,
+    ) -> Outcome<bool> {
         table::get_boolean(m, ctx, v)
     }
     fn set<M: Model>(m: &mut M, ctx: &Context, values: &[(&'static Variable, bool)]) -> Outcome {
@@ -125,9 +147,11 @@ pub unsafe fn get<M: Model, T: Scalar>(
     guard::<M>(c, func, |inst| {
         let vrs = slice(vr, nvr, "vr[]")?;
         let values = slice_mut(value, nvr, "value[]")?;
+        // Nothing changes the model within one call: its outputs are computed at most once.
+        let mut outputs = None;
         for (slot, &r) in values.iter_mut().zip(vrs) {
             let v = lookup(M::VARIABLES, r, T::TYPE)?;
-            let x = T::get(&mut inst.model, &inst.ctx, v)?;
+            let x = T::get(&mut inst.model, &inst.ctx, v, &mut outputs)?;
             T::check_get(v, x)?;
             *slot = x.to_c();
         }

@@ -45,6 +45,7 @@ mod export_me;
 pub mod fmi3;
 pub mod functions;
 pub mod handles;
+mod index;
 pub mod instance;
 pub mod logger;
 pub mod model;

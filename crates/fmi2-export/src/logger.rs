@@ -4,8 +4,11 @@
 //! Messages are formatted in Rust. FMI 2.0's callback takes a printf format string, so the
 //! message is handed over with every `%` doubled, because C masters pass it through printf;
 //! FMI 3.0's takes the message itself. Errors and fatal errors are
-//! always logged; other categories only when enabled by `loggingOn` at instantiation or by
-//! `fmi2SetDebugLogging`.
+//! always logged, status warnings unless switched off; `loggingOn` at instantiation enables
+//! logEvents. logCalls, one message for every call of an exported function, is enabled only by
+//! `fmi2SetDebugLogging` (by name, by logAll, or with no categories: all of them): a master
+//! that instantiates with `loggingOn` and filters by level (libcosim through FMI Library does)
+//! would otherwise be handed, and format, a message for every call of every step.
 
 use std::ffi::{c_char, CStr, CString};
 
@@ -21,7 +24,7 @@ use fmi_sys::fmi3::{fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3Status}
 pub enum Category {
     /// State changes and what the model did (built, retuned).
     Events,
-    /// One line per call of an exported function.
+    /// One line per call of an exported function (off until fmi2SetDebugLogging asks for it).
     Calls,
     /// Warnings.
     Warning,
@@ -34,12 +37,17 @@ pub enum Category {
 impl Category {
     /// The category's name in the description.
     pub fn name(self) -> &'static str {
+        self.c_name().to_str().expect("category names are ASCII")
+    }
+
+    /// The name as the C string handed to the master (static: no allocation per message).
+    fn c_name(self) -> &'static CStr {
         match self {
-            Category::Events => "logEvents",
-            Category::Calls => "logCalls",
-            Category::Warning => "logStatusWarning",
-            Category::Error => "logStatusError",
-            Category::Fatal => "logStatusFatal",
+            Category::Events => c"logEvents",
+            Category::Calls => c"logCalls",
+            Category::Warning => c"logStatusWarning",
+            Category::Error => c"logStatusError",
+            Category::Fatal => c"logStatusFatal",
         }
     }
 
@@ -102,9 +110,10 @@ impl Logger {
         Logger {
             callback,
             instance_name,
-            // loggingOn switches the debug categories; status warnings are on until the
-            // master turns them off with fmi2SetDebugLogging (errors always reach it).
-            enabled: [logging_on, logging_on, true, true, true],
+            // loggingOn switches logEvents; logCalls waits for fmi2SetDebugLogging (see the
+            // module's documentation); status warnings are on until the master turns them off
+            // with fmi2SetDebugLogging (errors always reach it).
+            enabled: [logging_on, false, true, true, true],
             categories,
         }
     }
@@ -121,7 +130,7 @@ impl Logger {
         Logger {
             callback: Callback::Fmi3(log_message, environment),
             instance_name,
-            enabled: [logging_on, logging_on, true, true, true],
+            enabled: [logging_on, false, true, true, true],
             categories,
         }
     }
@@ -172,7 +181,7 @@ impl Logger {
         if !self.is_enabled(category) {
             return;
         }
-        let cat = CString::new(category.name()).expect("category names have no NUL");
+        let cat = category.c_name();
         match self.callback {
             Callback::Fmi2(Some(callback), environment) => {
                 let format = printf_safe(message);
@@ -222,5 +231,30 @@ pub unsafe fn c_str_lossy(s: *const c_char) -> String {
         "NULL".into()
     } else {
         CStr::from_ptr(s).to_string_lossy().into_owned()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const CATEGORIES: &[&str] = &["logEvents", "logCalls", "logStatusWarning", "logAll"];
+
+    #[test]
+    fn logging_on_enables_events_and_calls_wait_for_set_debug_logging() {
+        let name = || CString::new("x").unwrap();
+        for mut logger in [
+            unsafe { Logger::new(std::ptr::null(), name(), true, CATEGORIES) },
+            Logger::new_fmi3(None, std::ptr::null_mut(), name(), true, CATEGORIES),
+        ] {
+            assert!(logger.is_enabled(Category::Events));
+            assert!(logger.is_enabled(Category::Warning));
+            assert!(!logger.is_enabled(Category::Calls));
+            logger.set_debug_logging(true, &[]).unwrap();
+            assert!(logger.is_enabled(Category::Calls));
+        }
+        let off = unsafe { Logger::new(std::ptr::null(), name(), false, CATEGORIES) };
+        assert!(!off.is_enabled(Category::Events) && !off.is_enabled(Category::Calls));
+        assert!(off.is_enabled(Category::Error));
     }
 }

@@ -51,17 +51,30 @@ pub type FieldOf<M> =
 /// A model's field table: one value reference and its field per variable of the description.
 pub type Fields<M> = &'static [(u32, FieldOf<M>)];
 
-/// The field of value reference `vr` in `M`'s table.
+/// The field of value reference `vr` in `M`'s table, found through the table's index
+/// (`index.rs`).
 pub fn field<M: Model>(vr: u32) -> Option<&'static FieldOf<M>> {
-    M::FIELDS.iter().find(|(r, _)| *r == vr).map(|(_, f)| f)
+    let fields = M::FIELDS;
+    crate::index::position(fields, vr, |(r, _)| *r).map(|i| &fields[i].1)
 }
 
-/// The value of a Real variable of the table.
-pub fn get_real<M: Model>(m: &mut M, ctx: &Context, v: &'static Variable) -> Outcome<f64> {
+/// The value of a Real variable of the table. An output is read from `outputs`, which
+/// [`Model::outputs`] fills if it is empty (a get call of many outputs computes them once).
+pub fn get_real<M: Model>(
+    m: &mut M,
+    ctx: &Context,
+    v: &'static Variable,
+    outputs: &mut Option<M::Outputs>,
+) -> Outcome<f64> {
     match field::<M>(v.vr) {
         Some(Field::Real(f)) => Ok(*f(m.parameters())),
         Some(Field::Input { value, .. }) => Ok(*value(m.inputs())),
-        Some(Field::Output(f)) => Ok(f(&m.outputs(ctx)?)),
+        Some(Field::Output(f)) => {
+            if outputs.is_none() {
+                *outputs = Some(m.outputs(ctx)?);
+            }
+            Ok(f(outputs.as_ref().expect("filled above")))
+        }
         Some(Field::Calculated(f)) => f(m, ctx),
         _ => unhandled(v),
     }

@@ -140,9 +140,10 @@ pub struct Description {
     pub fmi3_arrays: &'static [(u32, u32)],
 }
 
-/// The variable with value reference `vr` in `table`, if there is one.
+/// The variable with value reference `vr` in `table`, if there is one (the first, were two
+/// to share it), found through the table's index (`index.rs`).
 pub fn variable(table: &'static [Variable], vr: u32) -> Option<&'static Variable> {
-    table.iter().find(|v| v.vr == vr)
+    crate::index::position(table, vr, |v| v.vr).map(|i| &table[i])
 }
 
 /// The variable's name for messages, or a placeholder naming the unknown VR.

@@ -386,7 +386,8 @@ fn fmi3_model_exchange_runs_the_same_model() {
     use std::ptr::{null, null_mut};
     const OK3: fmi3Status = fmi3Status_fmi3OK;
     const ERROR3: fmi3Status = fmi3Status_fmi3Error;
-    /// What the instance logs (loggingOn: logCalls and logEvents too).
+    /// What the instance logs (loggingOn: logEvents; logCalls asked for by
+    /// fmi3SetDebugLogging with no categories, all of them).
     static LOG: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
     unsafe extern "C" fn record(
         _: fmi3InstanceEnvironment,
@@ -417,6 +418,7 @@ fn fmi3_model_exchange_runs_the_same_model() {
             Some(record),
         );
         assert!(!c.is_null());
+        assert_eq!(fmi3SetDebugLogging(c, true, 0, null()), OK3);
         let (mut e, mut t, mut early, mut last) = (false, false, false, 0.0);
         // A Co-Simulation function on a Model Exchange instance.
         assert_eq!(

@@ -224,6 +224,11 @@ fn instantiate(token: &str, event_mode: bool, early_return: bool, n_iv: usize) -
 fn stepping() -> fmi3Instance {
     let c = instantiate(GUID, false, false, 0);
     assert!(!c.is_null());
+    into_step_mode(c)
+}
+
+/// `c`, just instantiated, taken into Step Mode from t = 0 (stop time 1) with u = 2.
+fn into_step_mode(c: fmi3Instance) -> fmi3Instance {
     unsafe {
         assert_eq!(
             fmi3EnterInitializationMode(c, false, 0.0, 0.0, true, 1.0),
@@ -443,7 +448,11 @@ fn the_logger_speaks_fmi3_and_the_guard_refuses_stray_instances() {
 fn states_are_named_in_fmi3_terms_and_each_call_is_logged_once() {
     let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     take_log();
-    let c = stepping();
+    let c = instantiate(GUID, false, false, 0);
+    assert!(!c.is_null());
+    // loggingOn enables logEvents; logCalls is asked for (no categories: all of them).
+    assert_eq!(unsafe { fmi3SetDebugLogging(c, true, 0, null()) }, OK);
+    let c = into_step_mode(c);
     let log = take_log();
     // FMI 3.0's Step Mode, not FMI 2.0's StepComplete.
     assert!(

@@ -162,9 +162,11 @@ pub unsafe fn get<M: Model, T: Value3>(
     status(guard::<M>(c as fmi2Component, call, |inst| {
         let vrs = slice(vr, nvr, "valueReferences[]")?;
         let mut got: Vec<T> = Vec::with_capacity(n_values);
+        // Nothing changes the model within one call: its outputs are computed at most once.
+        let mut outputs = None;
         for &r in vrs {
             let mut one = |v: &'static Variable, got: &mut Vec<T>| -> Outcome {
-                let x = T::get(&mut inst.model, &inst.ctx, v)?;
+                let x = T::get(&mut inst.model, &inst.ctx, v, &mut outputs)?;
                 T::check_get(v, x)?;
                 got.push(x);
                 Ok(())
