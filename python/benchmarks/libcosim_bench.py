@@ -11,13 +11,23 @@ Runs, each `--repeats` times (median reported), 10 s at 1 ms steps of:
 - `motion+plant`: the profile and the plant with the θ̈ connection, no controller;
 - `plant+controller`: the feedback loop alone (strain → controller → voltage → plant), the
   hub at rest;
-- `unconnected`: all three FMUs at the system's values, no connection (the plant at rest).
+- `unconnected`: all three FMUs at the system's values, no connection (the plant at rest);
+- `do-nothing`: the system with each FMU replaced by its do-nothing twin (`do_nothing.py`:
+  the same modelDescription.xml, variables and connections, a C binary that copies values and
+  computes nothing), the floor of what libcosim itself costs for this system;
+- `before` (with `--before DIR`): the system as packed in DIR, e.g. a copy of target/fmu taken
+  before a change, timed in the same run;
+- `… +observer`: the same with libcosim's last-value observer, which reads every variable of
+  every component after each step (as a user watching values does; 184 of the plant's).
 
 The difference between `system` and the sum of the parts is what the connections and the
-engine's per-component bookkeeping cost. Figures are wall-clock on whatever machine runs this,
-with its load average printed beside them: a measurement, not a test.
+engine's per-component bookkeeping cost; `system` over `do-nothing` is what the FMUs' own code
+costs. Figures are wall-clock on whatever machine runs this, with its load average printed
+beside them: a measurement, not a test. Where the time goes is better counted than timed: run
+`callgrind_steps.py` under valgrind (its docstring says how).
 
-    PYTHONPATH=python /tmp/base/.venv/bin/python python/benchmarks/libcosim_bench.py
+    PYTHONPATH=python /tmp/base/.venv/bin/python python/benchmarks/libcosim_bench.py \
+        [--repeats 7] [--before DIR]
 """
 
 from __future__ import annotations
@@ -25,12 +35,16 @@ from __future__ import annotations
 import argparse
 import os
 import statistics
+import tempfile
 import time
 from pathlib import Path
 
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
+
+from do_nothing import twin_ssp
 
 STEP_NS = 1_000_000
 STOP_NS = 10_000_000_000
@@ -79,10 +93,20 @@ def controller_values(execution: CosimExecution, index: int) -> None:
         execution.real_initial_value(index, r[name], value)
 
 
+#: The system's SSP archives by case name (without " +observer"): filled by `main`.
+SYSTEMS: dict[str, Path] = {}
+
+
 def build(case: str) -> CosimExecution:
-    """The execution of one case, not yet stepped."""
-    if case == "system":
-        return CosimExecution.from_ssp_file(str(fmu_dir() / "FlexibleLinkSystem.ssp"))
+    """The execution of one case, not yet stepped (and its observer, kept alive with it)."""
+    name = case.removesuffix(" +observer")
+    if name in SYSTEMS:
+        execution = CosimExecution.from_ssp_file(str(SYSTEMS[name]))
+        if name != case:
+            observer = CosimObserver.create_last_value()
+            execution.add_observer(observer)
+            execution.observer = observer  # the C side keeps a pointer to it
+        return execution
     execution = CosimExecution.from_step_size(STEP_NS)
     if case == "empty":
         return execution
@@ -123,7 +147,14 @@ def time_case(case: str) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--before", type=Path, help="a directory holding an earlier build's "
+                        "FlexibleLinkSystem.ssp, timed beside this one")
     args = parser.parse_args()
+    scratch = tempfile.TemporaryDirectory()
+    SYSTEMS["system"] = fmu_dir() / "FlexibleLinkSystem.ssp"
+    SYSTEMS["do-nothing"] = twin_ssp(SYSTEMS["system"], Path(scratch.name) / "twin.ssp")
+    if args.before is not None:
+        SYSTEMS["before"] = args.before / "FlexibleLinkSystem.ssp"
     # libcosim's default level traces every FMI call to stderr, which would be most of a step.
     log_output_level(CosimLogLevel.ERROR)
     cases = [
@@ -134,8 +165,9 @@ def main() -> None:
         "motion+plant",
         "plant+controller",
         "unconnected",
-        "system",
     ]
+    systems = list(SYSTEMS)
+    cases += systems + [f"{name} +observer" for name in systems]
     print(f"load average before: {os.getloadavg()}")
     results = {}
     for _ in range(args.repeats):
@@ -146,7 +178,7 @@ def main() -> None:
     for case in cases:
         xs = results[case]
         print(
-            f"{case:>13}: median {statistics.median(xs):7.2f} µs/step "
+            f"{case:>20}: median {statistics.median(xs):7.2f} µs/step "
             f"(min {min(xs):.2f}, max {max(xs):.2f}, {len(xs)} runs)"
         )
     parts = sum(statistics.median(results[c]) for c in ("motion", "plant", "controller"))
@@ -156,6 +188,12 @@ def main() -> None:
     print(f"system minus parts: {system - parts:.2f} µs/step")
     unconnected = statistics.median(results["unconnected"])
     print(f"system minus unconnected: {system - unconnected:.2f} µs/step (the connections)")
+    for suffix in ("", " +observer"):
+        floor = statistics.median(results["do-nothing" + suffix])
+        for name in systems:
+            if name != "do-nothing":
+                t = statistics.median(results[name + suffix])
+                print(f"{name + suffix} over do-nothing{suffix}: {t / floor:.2f}x")
 
 
 if __name__ == "__main__":

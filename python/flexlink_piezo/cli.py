@@ -55,8 +55,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a swept FMU parameter or one of Kp, strain_reference, move_angle, "
                         "move_duration, stop_time (repeat for a grid)")
     s.add_argument("--out", required=True, type=Path, help="the Parquet file to write")
-    s.add_argument("--scheduler", help="a dask scheduler address (default: a LocalCluster with "
-                                        "one worker process per core)")
+    s.add_argument("--scheduler", help="a dask scheduler address (default: a pool of one "
+                                        "process per core on this machine, no scheduler)")
     s.add_argument("--metric", default="peak_abs_strain", choices=METRICS,
                    help="the metric to plot (every metric is in the table)")
     s.add_argument("--fmu", type=Path, help="the plant FMU (default $FLEXIBLE_LINK_PIEZO_FMU, else "

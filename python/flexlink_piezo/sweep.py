@@ -1,4 +1,5 @@
-"""A grid of experiments, serially or on a dask.distributed cluster.
+"""A grid of experiments, serially, on a pool of local processes, or on a dask.distributed
+cluster.
 
 Each task is a chunk of consecutive points. A worker process unpacks the FMU once — the one
 bundled in its own installed package when the client uses its bundled default, else the file at
@@ -12,6 +13,7 @@ diverging run — becomes a row with its message in `error`; the others go on.
 from __future__ import annotations
 
 import atexit
+import concurrent.futures
 import itertools
 import math
 import os
@@ -69,6 +71,18 @@ def local_cluster(n_workers: int) -> distributed.LocalCluster:
     with dask.config.set(WORKER_CONFIG):
         return LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
                             dashboard_address=None)
+
+
+def local_pool(n_workers: int) -> concurrent.futures.ProcessPoolExecutor:
+    """A pool of `n_workers` processes for a sweep on this machine alone, without Dask: no
+    scheduler and no client competing with the runs for the cores. The processes are spawned
+    (nothing of this process's threads or FMU instances is copied into them); each keeps its
+    unpacked FMU and its instance from chunk to chunk, as a Dask worker does."""
+    import multiprocessing
+
+    return concurrent.futures.ProcessPoolExecutor(
+        max_workers=n_workers, mp_context=multiprocessing.get_context("spawn")
+    )
 
 
 def grid_points(grid: Grid) -> pd.DataFrame:
@@ -191,10 +205,36 @@ def _chunks(records: list[dict], size: int) -> list[list[dict]]:
     return [records[i : i + size] for i in range(0, len(records), size)]
 
 
+def _chunk_size(points: int, workers: int, chunk_size: int | None) -> int:
+    return chunk_size or max(1, math.ceil(points / (workers * CHUNKS_PER_WORKER)))
+
+
+def _collect(futures: dict, as_completed, chunks: list[list[dict]], progress: bool,
+             total: int) -> list[list[dict]]:
+    """Each chunk's rows, in the chunks' order, as the futures (to their chunk's index)
+    complete; a tqdm bar on stderr with `progress`."""
+    results: list[list[dict] | None] = [None] * len(chunks)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=total, unit="run", desc="sweep")
+    try:
+        for future in as_completed(list(futures)):
+            i = futures[future]
+            results[i] = future.result()
+            if bar is not None:
+                bar.update(len(chunks[i]))
+    finally:
+        if bar is not None:
+            bar.close()
+    return results
+
+
 def sweep(
     grid: Grid,
     metrics: list[str] | None = None,
-    client: distributed.Client | str | None = None,
+    client: distributed.Client | str | concurrent.futures.Executor | None = None,
     fmu: str | os.PathLike[str] | None = None,
     scenario: Scenario | None = None,
     out: str | os.PathLike[str] | None = None,
@@ -205,8 +245,11 @@ def sweep(
     """Runs every point of `grid` and returns one row per point: its values, the `metrics`
     (default all of `flexlink_piezo.METRICS`) and `error` ("" for a run that succeeded).
 
-    `client`: a `distributed.Client`, a scheduler address ("tcp://host:8786"), or None for a
-    `LocalCluster` of one single-threaded worker process per core, closed at the end.
+    `client`: a `distributed.Client`, a scheduler address ("tcp://host:8786"), an executor
+    (`local_pool(n)`), or None for `local_pool` of one process per core, shut down at the
+    end. A local run needs no scheduler: on a machine whose cores the workers fill, a
+    LocalCluster's scheduler and client took 5–8 % of the sweep's CPU from them, a pool's
+    feeder thread 1–2 % (python/benchmarks/sweep_bench.py). `ship_fmu` is moot on a pool.
     `fmu`: the plant FMU's path (default `default_fmu()`). Every worker must see a given (or
     $FLEXIBLE_LINK_PIEZO_FMU's, or a checkout's) file at the same path, unless `ship_fmu`
     uploads it to each worker (`Client.upload_file`); the default bundled FMU each worker
@@ -216,8 +259,6 @@ def sweep(
     FMU parameter names or `SCENARIO_KEYS`; the rest of each run comes from `scenario`.
     `out`: a Parquet file to write the results to. `progress`: a tqdm bar on stderr.
     """
-    from distributed import Client, as_completed
-
     wanted = list(METRICS if metrics is None else metrics)
     unknown = [m for m in wanted if m not in METRICS]
     if unknown:
@@ -237,45 +278,42 @@ def sweep(
         source = ("path", str(path.resolve()))
     records = points.to_dict("records")
 
-    cluster = None
-    own_client = client is None or isinstance(client, str)
-    if client is None:
-        cluster = local_cluster(os.cpu_count() or 1)
-        client = Client(cluster)
-    elif isinstance(client, str):
-        client = Client(client)
-    try:
-        if ship_fmu:
-            client.upload_file(str(path), load=False)
-        workers = max(1, len(client.scheduler_info().get("workers", {})))
-        size = chunk_size or max(1, math.ceil(len(records) / (workers * CHUNKS_PER_WORKER)))
-        chunks = _chunks(records, size)
-        futures = [
-            client.submit(_run_chunk, source, digest, version(), chunk, scenario, wanted,
-                          pure=False)
-            for chunk in chunks
-        ]
-        index = {f.key: i for i, f in enumerate(futures)}
-        results: list[list[dict] | None] = [None] * len(chunks)
-        bar = None
-        if progress:
-            from tqdm import tqdm
-
-            bar = tqdm(total=len(records), unit="run", desc="sweep")
+    if client is None or isinstance(client, concurrent.futures.Executor):
+        if source[0] == "shipped":
+            source = ("path", str(path.resolve()))  # one machine: every process sees the file
+        pool = local_pool(os.cpu_count() or 1) if client is None else client
         try:
-            for future in as_completed(futures):
-                i = index[future.key]
-                results[i] = future.result()
-                if bar is not None:
-                    bar.update(len(chunks[i]))
+            workers = getattr(pool, "_max_workers", None) or os.cpu_count() or 1
+            chunks = _chunks(records, _chunk_size(len(records), workers, chunk_size))
+            futures = {
+                pool.submit(_run_chunk, source, digest, version(), chunk, scenario, wanted): i
+                for i, chunk in enumerate(chunks)
+            }
+            results = _collect(futures, concurrent.futures.as_completed, chunks, progress,
+                               len(records))
         finally:
-            if bar is not None:
-                bar.close()
-    finally:
+            if client is None:
+                pool.shutdown(cancel_futures=True)
+    else:
+        from distributed import Client, as_completed
+
+        own_client = isinstance(client, str)
         if own_client:
-            client.close()
-        if cluster is not None:
-            cluster.close()
+            client = Client(client)
+        try:
+            if ship_fmu:
+                client.upload_file(str(path), load=False)
+            workers = max(1, len(client.scheduler_info().get("workers", {})))
+            chunks = _chunks(records, _chunk_size(len(records), workers, chunk_size))
+            futures = {
+                client.submit(_run_chunk, source, digest, version(), chunk, scenario, wanted,
+                              pure=False): i
+                for i, chunk in enumerate(chunks)
+            }
+            results = _collect(futures, as_completed, chunks, progress, len(records))
+        finally:
+            if own_client:
+                client.close()
     rows = [row for chunk in results for row in chunk]
     table = pd.concat([points, pd.DataFrame(rows, columns=wanted + ["error"])], axis=1)
     if out is not None:

@@ -133,6 +133,18 @@ def test_a_sweep_on_two_workers_is_bit_identical_to_the_points_run_alone(fmu_fil
     pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
 
 
+def test_a_local_sweep_on_a_process_pool_is_bit_identical_to_the_points_run_alone(fmu_file):
+    # No client: the pool of one process per core, no scheduler; one point per task, so that
+    # each process runs several points on its one instance.
+    grid = {"Kp": [0.0, 800.0, 2000.0, 4000.0]}
+    scenario = fl.Scenario(**SHORT)
+    table = fl.sweep(grid, fmu=fmu_file, scenario=scenario, chunk_size=1)
+    assert list(table["Kp"]) == grid["Kp"] and (table["error"] == "").all()
+    expected = _serial(fmu_file, table[["Kp"]], scenario)
+    pd.testing.assert_frame_equal(table[fl.METRICS], expected[fl.METRICS], check_exact=True)
+    assert table["saturation_time"].nunique() > 2
+
+
 def test_a_failing_point_is_a_row_with_its_message_and_the_rest_completes(fmu_file, client):
     points = pd.DataFrame({"link_area": [1.95e-5, -1.0, 1.6e-5, 2.2e-5],
                            "Kp": [600.0, 600.0, 600.0, 0.0]})
