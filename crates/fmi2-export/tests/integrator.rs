@@ -189,6 +189,7 @@ impl Model for Integrator {
     }
 
     fn outputs(&mut self, _: &Context) -> Outcome<f64> {
+        OUTPUTS_COMPUTED.with(|n| n.set(n.get() + 1));
         Ok(self.0.y)
     }
 
@@ -291,6 +292,11 @@ fn callbacks() -> fmi2CallbackFunctions {
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
+thread_local! {
+    /// How often this thread's calls had `Integrator::outputs` compute the outputs.
+    static OUTPUTS_COMPUTED: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
 /// One instance; the tests run one at a time (the log is shared).
 struct Fmu(fmi2Component);
 
@@ -382,6 +388,30 @@ fn integrates_exactly_and_honours_the_tunable_parameter() {
     let kind = fmi2StatusKind_fmi2LastSuccessfulTime;
     assert_eq!(unsafe { fmi2GetRealStatus(f.0, kind, &mut t) }, OK);
     assert_eq!(t, 0.5);
+}
+
+#[test]
+fn one_get_call_computes_the_outputs_once_however_many_it_reads() {
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let f = Fmu::initialized();
+    assert_eq!(f.set_real(vr::U, 2.0), OK);
+    assert_eq!(f.step(0.0, 0.125), OK);
+    let computed = || OUTPUTS_COMPUTED.with(|n| n.get());
+    let before = computed();
+    let vrs = [vr::Y, vr::U, vr::Y, vr::K, vr::Y];
+    let mut x = [f64::NAN; 5];
+    assert_eq!(
+        unsafe { fmi2GetReal(f.0, vrs.as_ptr(), 5, x.as_mut_ptr()) },
+        OK
+    );
+    // y = 0 + k u h = 0.25, read three times from one computation.
+    assert_eq!(x, [0.25, 2.0, 0.25, 1.0, 0.25]);
+    assert_eq!(computed() - before, 1);
+    // A call that reads no output computes none; the next call computes them afresh.
+    assert_eq!(f.get_real(vr::U), 2.0);
+    assert_eq!(computed() - before, 1);
+    assert_eq!(f.get_real(vr::Y), 0.25);
+    assert_eq!(computed() - before, 2);
 }
 
 #[test]
