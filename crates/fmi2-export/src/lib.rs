@@ -46,6 +46,7 @@ mod export_states;
 pub mod fmi3;
 pub mod functions;
 pub mod handles;
+mod index;
 pub mod instance;
 pub mod logger;
 pub mod model;

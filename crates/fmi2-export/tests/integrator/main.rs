@@ -44,6 +44,29 @@ fn integrates_exactly_and_honours_the_tunable_parameter() {
 }
 
 #[test]
+fn one_get_call_computes_the_outputs_once_however_many_it_reads() {
+    let f = Fmu::initialized();
+    assert_eq!(f.set_real(vr::U, 2.0), OK);
+    assert_eq!(f.step(0.0, 0.125), OK);
+    let computed = || OUTPUTS_COMPUTED.with(|n| n.get());
+    let before = computed();
+    let vrs = [vr::Y, vr::U, vr::Y, vr::K, vr::Y];
+    let mut x = [f64::NAN; 5];
+    assert_eq!(
+        unsafe { fmi2GetReal(f.c, vrs.as_ptr(), 5, x.as_mut_ptr()) },
+        OK
+    );
+    // y = 0 + k u h = 0.25, read three times from one computation.
+    assert_eq!(x, [0.25, 2.0, 0.25, 1.0, 0.25]);
+    assert_eq!(computed() - before, 1);
+    // A call that reads no output computes none; the next call computes them afresh.
+    assert_eq!(f.get_real(vr::U), 2.0);
+    assert_eq!(computed() - before, 1);
+    assert_eq!(f.get_real(vr::Y), 0.25);
+    assert_eq!(computed() - before, 2);
+}
+
+#[test]
 fn the_glue_checks_before_the_model_sees_a_value() {
     let f = Fmu::initialized();
     f.last_message();

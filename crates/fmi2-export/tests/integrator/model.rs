@@ -182,6 +182,7 @@ impl Model for Integrator {
     }
 
     fn outputs(&mut self, _: &Context) -> Outcome<f64> {
+        OUTPUTS_COMPUTED.with(|n| n.set(n.get() + 1));
         Ok(self.0.y)
     }
 
@@ -225,6 +226,11 @@ impl Model for Integrator {
         self.0 = s.model.clone();
         Ok(())
     }
+}
+
+thread_local! {
+    /// How often this thread's calls had `Integrator::outputs` compute the outputs.
+    pub static OUTPUTS_COMPUTED: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
 }
 
 export_fmi2!(Integrator);
