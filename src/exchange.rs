@@ -205,14 +205,16 @@ impl Plant {
         let i = k - 1;
         match slot {
             Slot::Displacement | Slot::Velocity => {
-                let mut x = [0.0; STATES];
-                self.exchange_states(ctx, &mut x)?;
-                let base = if slot == Slot::Displacement {
-                    2
-                } else {
-                    2 + MODAL_SLOTS
-                };
-                Ok(x[base + i])
+                // One entry of the state, not the whole state vector: a master that reads every
+                // variable (libcosim's observers) reads the 88 slots one by one each step.
+                self.link(ctx)?;
+                let n = self.active_modes(ctx);
+                let s = self.link.as_ref().expect("built above").state();
+                Ok(match (i < n, slot) {
+                    (false, _) => 0.0,
+                    (true, Slot::Displacement) => s.q[i],
+                    (true, _) => s.q_dot[i],
+                })
             }
             Slot::Acceleration if ctx.interface() == Interface::ModelExchange => {
                 let mut dx = [0.0; STATES];
@@ -229,7 +231,7 @@ impl Plant {
                 let moment = link.actuator_moment(inputs.actuator_voltage);
                 Ok(link
                     .integrator()
-                    .modal_acceleration(link.state(), accel, moment)[i])
+                    .modal_acceleration_of(i, link.state(), accel, moment))
             }
         }
     }

@@ -177,10 +177,11 @@ impl Model for Plant {
     fn outputs(&mut self, ctx: &Context) -> Outcome<PlantOutputs> {
         let inputs = self.inputs;
         let link = self.link(ctx)?;
+        let (hub_torque, motor_torque) = link.torques(&inputs);
         let mut outputs = PlantOutputs {
             link: link.outputs(inputs.actuator_voltage),
-            hub_torque: link.hub_torque(&inputs),
-            motor_torque: link.motor_torque(&inputs),
+            hub_torque,
+            motor_torque,
             hub_acceleration: link.hub_acceleration(&inputs),
         };
         if let Some(c) = self.static_correction(ctx)? {

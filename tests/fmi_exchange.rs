@@ -348,3 +348,48 @@ fn the_softening_warning_comes_once_at_an_accepted_integrator_step() {
         "{w:?}"
     );
 }
+
+/// In Co-Simulation the modal locals read the state the step left, one slot at a time, and
+/// der(modal_velocity[k]) is mode k's rate there: the same as Model Exchange's derivative at
+/// that state and those inputs, with stiffening (each slot's rate a row of G q) and a held
+/// voltage, for all 44 modes.
+#[test]
+fn co_simulation_locals_are_the_state_and_rates_model_exchange_sees() {
+    let (accel, voltage) = (40.0, 60.0);
+    let cs = Fmu::instantiate(&FUNCTIONS, GUID, "locals");
+    configure(&cs, true, voltage);
+    cs.init();
+    assert_eq!(cs.set_real(vr::MOTOR_ACCELERATION, accel), OK);
+    let steps = 150;
+    for k in 0..steps {
+        assert_eq!(cs.step(k as f64 * H, H), OK, "{}", cs.log());
+    }
+    let slots = |base: u32| -> Vec<f64> {
+        (1..=MODAL_SLOTS as u32)
+            .map(|k| cs.get_real(base + k))
+            .collect()
+    };
+    let (q, q_dot, rates_cs) = (slots(1000), slots(1100), slots(1200));
+    let mut x = [0.0; N];
+    x[0] = cs.get_real(vr::MOTOR_ANGLE);
+    x[1] = cs.get_real(vr::MOTOR_SPEED);
+    x[2..V].copy_from_slice(&q);
+    x[V..].copy_from_slice(&q_dot);
+    assert!(x[1] > 5.0, "the hub turns fast enough to stiffen: {}", x[1]);
+    assert!(q.iter().all(|&v| v != 0.0), "every mode moved: {q:?}");
+
+    let me = me_with("locals-me", MODAL_SLOTS as i32, |f| {
+        configure(f, true, voltage)
+    });
+    let dx = rates(&me, steps as f64 * H, &x, accel);
+    for i in 0..MODAL_SLOTS {
+        let scale = dx[V + i].abs().max(1e-300);
+        assert!(
+            (rates_cs[i] - dx[V + i]).abs() <= 1e-12 * scale,
+            "mode {}: Co-Simulation {} against Model Exchange {}",
+            i + 1,
+            rates_cs[i],
+            dx[V + i]
+        );
+    }
+}

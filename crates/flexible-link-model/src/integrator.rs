@@ -219,22 +219,8 @@ impl ModalIntegrator {
         motor_acceleration: f64,
         moment: f64,
     ) -> Vec<f64> {
-        let speed2 = state.motor_speed * state.motor_speed;
-        let stiffening = self
-            .coupling
-            .as_ref()
-            .map(|g| g * DVector::from_column_slice(&state.q) * speed2);
         (0..self.omega2.len())
-            .map(|i| {
-                let mut a = -motor_acceleration * self.rotation_load[i]
-                    + moment * self.moment_load[i]
-                    - self.damping[i] * state.q_dot[i]
-                    - (self.omega2[i] - speed2) * state.q[i];
-                if let Some(gq) = &stiffening {
-                    a -= gq[i];
-                }
-                a
-            })
+            .map(|i| self.modal_acceleration_of(i, state, motor_acceleration, moment))
             .collect()
     }
 

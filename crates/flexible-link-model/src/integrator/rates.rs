@@ -18,6 +18,7 @@
 use nalgebra::DMatrix;
 
 use super::ModalIntegrator;
+use crate::state::LinkState;
 
 /// The partial derivatives of the first n modes' q̈ of
 /// [`ModalIntegrator::modal_accelerations`] at one (q, θ̇): row i is mode i.
@@ -60,17 +61,54 @@ impl ModalIntegrator {
             self.mode_count()
         );
         let speed2 = motor_speed * motor_speed;
-        for i in 0..n {
-            let stiffening = match &self.coupling {
-                Some(g) if speed2 != 0.0 => (0..n).map(|j| g[(i, j)] * q[j]).sum::<f64>(),
-                _ => 0.0,
-            };
-            q_ddot[i] = -self.damping[i] * q_dot[i]
-                - (self.omega2[i] - speed2) * q[i]
-                - speed2 * stiffening
-                - motor_acceleration * self.rotation_load[i]
-                + moment * self.moment_load[i];
+        for (i, rate) in q_ddot.iter_mut().enumerate() {
+            *rate = self.rate(i, q, q_dot, speed2, motor_acceleration, moment);
         }
+    }
+
+    /// q̈ᵢ of [`ModalIntegrator::modal_acceleration`] for mode `i` alone: O(1), or one row of
+    /// G q with stiffening, where the whole vector costs n times as much (a master reading the
+    /// modal variables one by one would otherwise pay n² per step).
+    ///
+    /// # Panics
+    /// If `i` is not a mode of the model or the state has fewer modes.
+    pub fn modal_acceleration_of(
+        &self,
+        i: usize,
+        state: &LinkState,
+        motor_acceleration: f64,
+        moment: f64,
+    ) -> f64 {
+        let speed2 = state.motor_speed * state.motor_speed;
+        self.rate(
+            i,
+            &state.q,
+            &state.q_dot,
+            speed2,
+            motor_acceleration,
+            moment,
+        )
+    }
+
+    /// q̈ᵢ of the module's equation with the modes past `q.len()` truncated.
+    fn rate(
+        &self,
+        i: usize,
+        q: &[f64],
+        q_dot: &[f64],
+        speed2: f64,
+        motor_acceleration: f64,
+        moment: f64,
+    ) -> f64 {
+        let stiffening = match &self.coupling {
+            Some(g) if speed2 != 0.0 => (0..q.len()).map(|j| g[(i, j)] * q[j]).sum::<f64>(),
+            _ => 0.0,
+        };
+        -self.damping[i] * q_dot[i]
+            - (self.omega2[i] - speed2) * q[i]
+            - speed2 * stiffening
+            - motor_acceleration * self.rotation_load[i]
+            + moment * self.moment_load[i]
     }
 
     /// The exact partial derivatives of [`ModalIntegrator::modal_accelerations`] of the first

@@ -24,25 +24,37 @@ impl FlexibleLink {
     /// `inputs.actuator_voltage` now applied [N·m] (docs/MODEL.md, section Hub torque).
     /// In torque mode it is the hub equation's τ − bθ̇ − J_h θ̈ (section Torque-driven hub).
     pub fn hub_torque(&self, inputs: &Inputs) -> f64 {
-        if self.free_hub.is_some() {
-            let accel = self.hub_acceleration(inputs);
-            return self.motor_torque(inputs) - self.params.hub_inertia * accel;
-        }
-        hub::hub_torque(
-            &self.beam,
-            &self.integrator,
-            &self.state,
-            inputs.motor_acceleration,
-            self.actuator_moment(inputs.actuator_voltage),
-        )
+        self.torques(inputs).0
     }
 
     /// The motor's torque: [`FlexibleLink::hub_torque`] plus `hub_inertia`·θ̈ [N·m]; in torque
     /// mode the drive torque less the bearing's friction.
     pub fn motor_torque(&self, inputs: &Inputs) -> f64 {
+        self.torques(inputs).1
+    }
+
+    /// ([`FlexibleLink::hub_torque`], [`FlexibleLink::motor_torque`]), the beam's part computed
+    /// once for both (it projects every mode's acceleration).
+    pub fn torques(&self, inputs: &Inputs) -> (f64, f64) {
         match &self.free_hub {
-            Some(_) => inputs.drive_torque - self.params.hub_friction * self.state.motor_speed,
-            None => self.hub_torque(inputs) + self.params.hub_inertia * inputs.motor_acceleration,
+            Some(_) => {
+                let motor = inputs.drive_torque - self.params.hub_friction * self.state.motor_speed;
+                let accel = self.hub_acceleration(inputs);
+                (motor - self.params.hub_inertia * accel, motor)
+            }
+            None => {
+                let hub = hub::hub_torque(
+                    &self.beam,
+                    &self.integrator,
+                    &self.state,
+                    inputs.motor_acceleration,
+                    self.actuator_moment(inputs.actuator_voltage),
+                );
+                (
+                    hub,
+                    hub + self.params.hub_inertia * inputs.motor_acceleration,
+                )
+            }
         }
     }
 
