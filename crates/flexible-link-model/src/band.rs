@@ -8,6 +8,8 @@
 
 use nalgebra::DMatrix;
 
+use super::band_lu::SymmetricBand;
+
 /// The lower bandwidth of a symmetric matrix: the largest i − j with a non-zero entry (i > j)
 /// in its lower triangle.
 pub fn bandwidth(a: &DMatrix<f64>) -> usize {
@@ -65,62 +67,103 @@ impl BandCholesky {
         self.rows[i * (self.width + 1) + j + self.width - i]
     }
 
-    /// x ← L⁻¹ x.
-    pub fn solve_lower(&self, x: &mut [f64]) {
-        for i in 0..self.n {
-            let start = i.saturating_sub(self.width);
-            let s: f64 = (start..i)
-                .zip(&x[start..i])
-                .fold(x[i], |s, (k, &xk)| s - self.entry(i, k) * xk);
-            x[i] = s / self.entry(i, i);
-        }
-    }
-
-    /// x ← L⁻ᵀ x.
-    pub fn solve_upper(&self, x: &mut [f64]) {
-        for i in (0..self.n).rev() {
-            let end = (i + self.width + 1).min(self.n);
-            let s: f64 = (i + 1..end)
-                .zip(&x[i + 1..end])
-                .fold(x[i], |s, (k, &xk)| s - self.entry(k, i) * xk);
-            x[i] = s / self.entry(i, i);
-        }
-    }
-
     /// L⁻¹ X, column by column.
     pub fn solve_lower_matrix(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
         let mut y = x.clone();
-        for mut col in y.column_iter_mut() {
-            self.solve_lower(col.as_mut_slice());
-        }
+        let (w, stride) = (self.width, self.width + 1);
+        interleaved(&mut y, |columns| {
+            for i in 0..self.n {
+                let first = i.saturating_sub(w);
+                let row = &self.rows[i * stride + first + w - i..=i * stride + w];
+                let (off, diagonal) = row.split_at(row.len() - 1);
+                for x in columns.iter_mut() {
+                    let s: f64 = off.iter().zip(&x[first..i]).map(|(l, v)| l * v).sum();
+                    x[i] = (x[i] - s) / diagonal[0];
+                }
+            }
+        });
         y
     }
 
     /// L⁻ᵀ X, column by column.
     pub fn solve_upper_matrix(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
         let mut y = x.clone();
-        for mut col in y.column_iter_mut() {
-            self.solve_upper(col.as_mut_slice());
-        }
+        interleaved(&mut y, |columns| {
+            for i in (0..self.n).rev() {
+                let end = (i + self.width + 1).min(self.n);
+                for x in columns.iter_mut() {
+                    let s: f64 = (i + 1..end)
+                        .zip(&x[i + 1..end])
+                        .fold(x[i], |s, (k, &xk)| s - self.entry(k, i) * xk);
+                    x[i] = s / self.entry(i, i);
+                }
+            }
+        });
         y
+    }
+
+    /// X ← X L⁻ᵀ, by whole columns: column i of X Lᵀ is Σₖ L[i, k] X[:, k], so column i of
+    /// the result is found from those before it. Each step is a few long contiguous vector
+    /// operations, where a column-by-column substitution would be a chain of dependent
+    /// scalar divisions.
+    fn solve_upper_on_the_right(&self, x: &mut DMatrix<f64>) {
+        let (w, stride, rows) = (self.width, self.width + 1, x.nrows());
+        let data = x.as_mut_slice();
+        for i in 0..self.n {
+            let row = &self.rows[i * stride..(i + 1) * stride];
+            let (before, current) = data.split_at_mut(i * rows);
+            let column = &mut current[..rows];
+            for k in i.saturating_sub(w)..i {
+                let l = row[k + w - i];
+                let previous = &before[k * rows..(k + 1) * rows];
+                for (v, p) in column.iter_mut().zip(previous) {
+                    *v -= l * p;
+                }
+            }
+            let diagonal = row[w];
+            column.iter_mut().for_each(|v| *v /= diagonal);
+        }
     }
 
     /// L⁻¹ X L⁻ᵀ for symmetric X, symmetrised against rounding.
     pub fn congruence(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
-        let y = self.solve_lower_matrix(x);
-        let a = self.solve_lower_matrix(&y.transpose());
-        (&a + a.transpose()) * 0.5
+        // Z = X L⁻ᵀ; then A = L⁻¹ Z = (Zᵀ L⁻ᵀ)ᵀ, and Zᵀ L⁻ᵀ is A itself but for rounding
+        // (A is symmetric).
+        let mut z = x.clone();
+        self.solve_upper_on_the_right(&mut z);
+        let mut a = z.transpose();
+        self.solve_upper_on_the_right(&mut a);
+        let n = self.n;
+        for j in 0..n {
+            for i in j + 1..n {
+                let mean = 0.5 * (a[(i, j)] + a[(j, i)]);
+                a[(i, j)] = mean;
+                a[(j, i)] = mean;
+            }
+        }
+        a
     }
 }
 
-/// A X for a symmetric A of lower bandwidth `width`.
+/// Runs `solve` on groups of up to eight columns of `x` at once: a substitution is a chain of
+/// dependent divisions down one column, and several columns side by side overlap their
+/// chains.
+fn interleaved(x: &mut DMatrix<f64>, mut solve: impl FnMut(&mut [&mut [f64]])) {
+    let rows = x.nrows().max(1);
+    let mut columns: Vec<&mut [f64]> = x.as_mut_slice().chunks_mut(rows).collect();
+    for group in columns.chunks_mut(8) {
+        solve(group);
+    }
+}
+
+/// A X for a symmetric A of lower bandwidth `width`, column by column from A's band.
 pub fn banded_product(a: &DMatrix<f64>, width: usize, x: &DMatrix<f64>) -> DMatrix<f64> {
-    let n = a.nrows();
-    DMatrix::from_fn(n, x.ncols(), |i, c| {
-        (i.saturating_sub(width)..(i + width + 1).min(n))
-            .map(|j| a[(i, j)] * x[(j, c)])
-            .sum()
-    })
+    let band = SymmetricBand::new(a, width);
+    let mut y = DMatrix::zeros(a.nrows(), x.ncols());
+    for (xc, mut yc) in x.column_iter().zip(y.column_iter_mut()) {
+        band.product(xc.as_slice(), yc.as_mut_slice());
+    }
+    y
 }
 
 #[cfg(test)]

@@ -12,7 +12,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::band::{banded_product, BandCholesky};
-use super::modes::{ascending_eigen, finite};
+use super::modes::{ascending_eigen, ascending_eigen_qr, finite};
 
 /// The subspace keeps at least this factor between the highest wanted λ and the first λ
 /// beyond it, so each iteration cuts every wanted mode's error by that factor or more.
@@ -120,7 +120,7 @@ impl Inverse<'_> {
             let mr = symmetric(w.transpose() * &mw);
             let rk = kr.cholesky()?.unpack();
             let br = rk.solve_lower_triangular(&rk.solve_lower_triangular(&mr)?.transpose())?;
-            let (mu, z) = ascending_eigen(symmetric(br))?;
+            let (mu, z) = ascending_eigen_qr(&symmetric(br))?;
             let x = rk.tr_solve_lower_triangular(&z)?;
             // xᵀ M_r x = diag μ, so W x / √μ is mass-normalised; largest μ (lowest λ) first.
             let order: Vec<usize> = (0..p).rev().collect();

@@ -9,12 +9,14 @@
 pub mod actuator;
 pub mod assembly;
 mod band;
+mod band_lu;
 pub mod calibrate;
 pub mod element;
 pub mod free_hub;
 pub mod hub;
 pub mod integrator;
 mod inverse;
+mod inverse_iteration;
 pub mod linear;
 pub mod link;
 pub mod mesh;

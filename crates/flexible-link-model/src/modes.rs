@@ -3,8 +3,10 @@
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use super::assembly::Beam;
-use super::band::{bandwidth, BandCholesky};
+use super::band::{banded_product, bandwidth, BandCholesky};
+use super::band_lu::SymmetricBand;
 use super::inverse::Inverse;
+use super::inverse_iteration;
 use super::mesh::Mesh;
 
 /// Modes, lowest first. `shapes` columns are mass-normalised: Φᵀ M Φ = I, Φᵀ K Φ = diag(ω²).
@@ -60,12 +62,41 @@ impl Modes {
         if !finite(&a) {
             return None;
         }
-        let (mut eigenvalues, y) = ascending_eigen(a)?;
-        let mut shapes = mass_factor.solve_upper_matrix(&y);
+        let stiffness_factor = BandCholesky::new(stiffness, width);
+        let n = stiffness.nrows();
+        // The banded path does O(n w²) per mode; a wide band (a hub row coupling every DOF) or
+        // a small matrix is solved densely.
+        let narrow = 16 * width * width <= n;
+        let values = if narrow {
+            ascending_eigenvalues(&a)
+        } else {
+            None
+        };
+        // The direct shapes below half the split estimated from the direct λ₁ will be
+        // replaced by the inverse problem's: they need no orthogonalisation of their own.
+        let first_kept = match (&stiffness_factor, &values) {
+            (Some(_), Some(v)) => {
+                let split = 0.5 * (v[0].max(0.0) * v[v.len() - 1]).sqrt();
+                v.iter().take_while(|&&l| l <= split).count()
+            }
+            _ => 0,
+        };
+        let (k_band, m_band) = (
+            SymmetricBand::new(stiffness, width),
+            SymmetricBand::new(mass, width),
+        );
+        let fast = values.as_ref().and_then(|v| {
+            inverse_iteration::shapes(&k_band, &m_band, v.as_slice(), first_kept)
+                .map(|shapes| (v.clone(), shapes))
+        });
+        let (mut eigenvalues, mut shapes) = match fast {
+            Some(found) => found,
+            None => dense_modes(a, &mass_factor)?,
+        };
         let mut low = 0;
-        if let Some(stiffness_factor) = BandCholesky::new(stiffness, width) {
+        if let Some(stiffness_factor) = &stiffness_factor {
             let inverse = Inverse {
-                factor: &stiffness_factor,
+                factor: stiffness_factor,
                 mass,
                 width,
                 direct: &eigenvalues,
@@ -75,10 +106,18 @@ impl Modes {
                 .or_else(|| inverse.by_dense_solve());
             if let Some((values, low_shapes)) = found {
                 low = values.len();
+                if low < first_kept {
+                    // The split fell lower than estimated (a direct λ₁ far too high): the
+                    // shapes from `low` on are kept, so they are found again, orthogonalised.
+                    let again =
+                        inverse_iteration::shapes(&k_band, &m_band, eigenvalues.as_slice(), low)?;
+                    shapes = again;
+                }
                 for (j, value) in values.into_iter().enumerate() {
                     eigenvalues[j] = value;
                     shapes.set_column(j, &low_shapes.column(j));
                 }
+                orthogonalise_against_low(&mut shapes, &eigenvalues, mass, width, low);
             }
         }
         if !(finite(&shapes) && eigenvalues.iter().all(|x| x.is_finite())) {
@@ -191,6 +230,98 @@ fn banded_form(a: &DMatrix<f64>, x: &[f64]) -> f64 {
             row * x[i]
         })
         .sum()
+}
+
+/// How far above the inverse problem's modes [`orthogonalise_against_low`] reaches, as a factor
+/// on λ.
+const NEAR_LOW: f64 = 16.0;
+
+/// Φ_D ← Φ_D − Φ_L (Φ_Lᵀ M Φ_D) for the direct problem's shapes Φ_D (columns `low..`) and
+/// the inverse problem's Φ_L (columns `..low`). A direct shape just above the split carries
+/// rounding of about ε·λmax / (λ − λ_L) along the low modes, which are accurate to their
+/// own rounding: this M-orthogonalises the two sets to the low modes' precision.
+fn orthogonalise_against_low(
+    shapes: &mut DMatrix<f64>,
+    eigenvalues: &DVector<f64>,
+    mass: &DMatrix<f64>,
+    width: usize,
+    low: usize,
+) {
+    let n = shapes.ncols();
+    if low == 0 || low == n {
+        return;
+    }
+    // Only the shapes up to NEAR_LOW times the highest low λ: the rounding decays with the
+    // distance, and beyond them measured overlaps were at the direct shapes' own level.
+    let top = NEAR_LOW * eigenvalues[low - 1].max(0.0);
+    let count = eigenvalues
+        .iter()
+        .skip(low)
+        .take_while(|&&l| l <= top)
+        .count();
+    if count == 0 {
+        return;
+    }
+    let low_shapes = shapes.columns(0, low).into_owned();
+    let m_low = banded_product(mass, width, &low_shapes);
+    let overlap = m_low.transpose() * shapes.columns(low, count);
+    let mut direct = shapes.columns_mut(low, count);
+    direct.gemm(-1.0, &low_shapes, &overlap, 1.0);
+}
+
+/// The direct problem's eigenvalues and shapes from the dense QR on A, for when inverse
+/// iteration does not converge.
+fn dense_modes(
+    a: DMatrix<f64>,
+    mass_factor: &BandCholesky,
+) -> Option<(DVector<f64>, DMatrix<f64>)> {
+    let (values, y) = ascending_eigen(a)?;
+    Some((values, mass_factor.solve_upper_matrix(&y)))
+}
+
+/// Eigenvalues of a symmetric matrix in ascending order, without eigenvectors: Householder
+/// reduction to tridiagonal form and implicit QR on it (faer; its values-only path never uses
+/// divide and conquer), each λ to about ε·max|λ| as with the vectors; None when the QR does
+/// not converge.
+pub(crate) fn ascending_eigenvalues(a: &DMatrix<f64>) -> Option<DVector<f64>> {
+    let n = a.nrows();
+    let view = faer::MatRef::from_column_major_slice(a.as_slice(), n, n);
+    let mut values = view.self_adjoint_eigenvalues(faer::Side::Lower).ok()?;
+    values.sort_by(f64::total_cmp);
+    Some(DVector::from_vec(values))
+}
+
+/// As [`ascending_eigen`], by faer: Householder tridiagonalisation and implicit QR with the
+/// rotations accumulated, several times quicker than nalgebra's on matrices of a few hundred.
+/// Divide and conquer, faer's default above 128 rows, is turned off: its eigenpairs on the
+/// direct problem's A had residuals of 3.5e-8·λmax, where QR's are about 1e-15·λmax.
+pub(crate) fn ascending_eigen_qr(a: &DMatrix<f64>) -> Option<(DVector<f64>, DMatrix<f64>)> {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
+    let n = a.nrows();
+    let mut params: faer::Spec<faer::linalg::evd::SelfAdjointEvdParams, f64> = Default::default();
+    params.recursion_threshold = usize::MAX;
+    let mut values = faer::diag::Diag::<f64>::zeros(n);
+    let mut vectors = faer::Mat::<f64>::zeros(n, n);
+    let mut buffer = MemBuffer::new(self_adjoint_evd_scratch::<f64>(
+        n,
+        ComputeEigenvectors::Yes,
+        faer::Par::Seq,
+        params,
+    ));
+    self_adjoint_evd(
+        faer::MatRef::from_column_major_slice(a.as_slice(), n, n),
+        values.as_mut(),
+        Some(vectors.as_mut()),
+        faer::Par::Seq,
+        MemStack::new(&mut buffer),
+        params,
+    )
+    .ok()?;
+    // faer returns them ascending already.
+    let values = DVector::from_fn(n, |i, _| values[i]);
+    let vectors = DMatrix::from_fn(n, n, |i, j| vectors[(i, j)]);
+    Some((values, vectors))
 }
 
 pub(crate) fn finite(m: &DMatrix<f64>) -> bool {
