@@ -4,7 +4,7 @@
 //! entry more than three places off the diagonal is zero, and so is every such entry of their
 //! Cholesky factors (no fill-in outside the band). Factoring and solving within the band costs
 //! O(n w²) and O(n w) instead of O(n³) and O(n²): the same arithmetic as a dense factor's, less
-//! the products with zeros.
+//! the products with zeros. The LU of the indefinite pencil K − σM is in `band_lu.rs`.
 
 use nalgebra::DMatrix;
 

@@ -10,6 +10,9 @@
 
 use nalgebra::DMatrix;
 
+/// The beam's lower bandwidth: two DOFs per node, elements joining neighbouring nodes.
+const BEAM_WIDTH: usize = 3;
+
 /// A symmetric matrix of lower bandwidth `width`, row by row: row i holds the entries of
 /// columns i − width ..= i + width (those outside 0..n are zero), so a product with a vector
 /// reads memory in order.
@@ -68,7 +71,17 @@ impl SymmetricBand {
 
     /// y = A x.
     pub fn product(&self, x: &[f64], y: &mut [f64]) {
-        let (w, stride) = (self.width, 2 * self.width + 1);
+        // The beam's width gets its own copy with the width a constant, so the short inner
+        // loops unroll.
+        match self.width {
+            BEAM_WIDTH => self.product_with(x, y, BEAM_WIDTH),
+            w => self.product_with(x, y, w),
+        }
+    }
+
+    #[inline(always)]
+    fn product_with(&self, x: &[f64], y: &mut [f64], w: usize) {
+        let stride = 2 * w + 1;
         for (i, yi) in y.iter_mut().enumerate() {
             let start = i.saturating_sub(w);
             let end = (i + w + 1).min(self.n);
@@ -100,7 +113,15 @@ impl BandLu {
     /// `k` and `m` must have the same width.
     pub fn shifted(k: &SymmetricBand, m: &SymmetricBand, sigma: f64) -> BandLu {
         assert_eq!(k.width(), m.width(), "K and M stored with one bandwidth");
-        let (n, w) = (k.order(), k.width());
+        match k.width() {
+            BEAM_WIDTH => BandLu::shifted_with(k, m, sigma, BEAM_WIDTH),
+            w => BandLu::shifted_with(k, m, sigma, w),
+        }
+    }
+
+    #[inline(always)]
+    fn shifted_with(k: &SymmetricBand, m: &SymmetricBand, sigma: f64, w: usize) -> BandLu {
+        let n = k.order();
         let ld = 3 * w + 1;
         let mut band = vec![0.0; n * ld];
         // (i, j) for j − 2w ≤ i ≤ j + w sits at j·ld + 2w + i − j.
@@ -175,7 +196,15 @@ impl BandLu {
 
     /// x ← (K − σM)⁻¹ x.
     pub fn solve(&self, x: &mut [f64]) {
-        let (n, w) = (self.n, self.width);
+        match self.width {
+            BEAM_WIDTH => self.solve_with(x, BEAM_WIDTH),
+            w => self.solve_with(x, w),
+        }
+    }
+
+    #[inline(always)]
+    fn solve_with(&self, x: &mut [f64], w: usize) {
+        let n = self.n;
         let ld = 3 * w + 1;
         for j in 0..n {
             x.swap(j, self.pivots[j]);

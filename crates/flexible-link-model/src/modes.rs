@@ -42,7 +42,10 @@ impl Modes {
     /// from B, so they are found by subspace iteration on K⁻¹M from the direct problem's
     /// shapes (banded solves, B never formed), with the dense QR on B as the fallback should
     /// the iteration not settle. Both factors are banded (K and M couple neighbouring nodes
-    /// only), so everything but the QR on A costs O(n²) or less. [`Modes::at_rest`] and
+    /// only), and so is the direct problem's pencil: QR on A finds the eigenvalues alone, and
+    /// the shapes come from inverse iteration on K − λ̂M within the band, O(n w²) per mode
+    /// (dense QR with vectors for a small or wide-band matrix, or should it not converge).
+    /// [`Modes::at_rest`] and
     /// [`Modes::at_speed`] go further: they replace the low modes' eigenvalues by Rayleigh
     /// quotients with element-wise energies.
     pub fn try_solve(stiffness: &DMatrix<f64>, mass: &DMatrix<f64>) -> Option<Modes> {
@@ -89,8 +92,13 @@ impl Modes {
             inverse_iteration::shapes(&k_band, &m_band, v.as_slice(), first_kept)
                 .map(|shapes| (v.clone(), shapes))
         });
+        // Below this index the shapes have not been orthogonalised as kept ones are.
+        let mut unorthogonalised = 0;
         let (mut eigenvalues, mut shapes) = match fast {
-            Some(found) => found,
+            Some(found) => {
+                unorthogonalised = first_kept;
+                found
+            }
             None => dense_modes(a, &mass_factor)?,
         };
         let mut low = 0;
@@ -106,12 +114,16 @@ impl Modes {
                 .or_else(|| inverse.by_dense_solve());
             if let Some((values, low_shapes)) = found {
                 low = values.len();
-                if low < first_kept {
+                if low < unorthogonalised {
                     // The split fell lower than estimated (a direct λ₁ far too high): the
-                    // shapes from `low` on are kept, so they are found again, orthogonalised.
-                    let again =
-                        inverse_iteration::shapes(&k_band, &m_band, eigenvalues.as_slice(), low)?;
-                    shapes = again;
+                    // shapes from `low` on are kept, so they are found again, orthogonalised
+                    // (should that fail, they stay as found: accurate, a little less
+                    // orthogonal).
+                    if let Some(again) =
+                        inverse_iteration::shapes(&k_band, &m_band, eigenvalues.as_slice(), low)
+                    {
+                        shapes = again;
+                    }
                 }
                 for (j, value) in values.into_iter().enumerate() {
                     eigenvalues[j] = value;
