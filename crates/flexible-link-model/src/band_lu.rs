@@ -81,12 +81,26 @@ impl SymmetricBand {
 
     #[inline(always)]
     fn product_with(&self, x: &[f64], y: &mut [f64], w: usize) {
-        let stride = 2 * w + 1;
-        for (i, yi) in y.iter_mut().enumerate() {
+        let (n, stride) = (self.n, 2 * w + 1);
+        let edge = |i: usize, y: &mut [f64]| {
             let start = i.saturating_sub(w);
-            let end = (i + w + 1).min(self.n);
+            let end = (i + w + 1).min(n);
             let row = &self.rows[i * stride + start + w - i..i * stride + end + w - i];
-            *yi = row.iter().zip(&x[start..end]).map(|(a, b)| a * b).sum();
+            y[i] = row.iter().zip(&x[start..end]).map(|(a, b)| a * b).sum();
+        };
+        if n <= 2 * w {
+            (0..n).for_each(|i| edge(i, y));
+            return;
+        }
+        (0..w).for_each(|i| edge(i, y));
+        (n - w..n).for_each(|i| edge(i, y));
+        // Interior rows: the whole stored row against x[i − w ..= i + w], of one length.
+        for ((yi, row), window) in y[w..n - w]
+            .iter_mut()
+            .zip(self.rows[w * stride..(n - w) * stride].chunks_exact(stride))
+            .zip(x.windows(stride))
+        {
+            *yi = row.iter().zip(window).map(|(a, b)| a * b).sum();
         }
     }
 }
