@@ -262,6 +262,37 @@ mod tests {
         }
     }
 
+    /// An indefinite stiffness, as beyond divergence at a hub speed: K − σM with σ between
+    /// Model II's (r = 5) third and fourth λ. There is no inverse problem, every shape comes
+    /// from the inverse iteration (the LU pivots across the sign change), and the analysis
+    /// must give the resting eigenvalues shifted by −σ, as nalgebra's dense QR does.
+    #[test]
+    fn an_indefinite_stiffness_is_solved_on_the_band() {
+        let p = Parameters {
+            mesh_refinement: 5,
+            ..Parameters::model_ii()
+        };
+        let beam = Beam::assemble(&Mesh::from_parameters(&p).unwrap(), 0.0, 0.0);
+        let (k, m) = (&beam.stiffness, &beam.mass);
+        let (_, values, _, _) = dense(k, m);
+        let sigma = 0.5 * (values[2] + values[3]);
+        let shifted = k - m * sigma;
+        let (_, want, _, _) = dense(&shifted, m);
+        let modes = crate::Modes::try_solve(&shifted, m).unwrap();
+        let top = want.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+        let error = (&modes.eigenvalues - &want).amax() / top;
+        let [gram, stiff, residual] =
+            defects(&shifted, m, modes.eigenvalues.as_slice(), &modes.shapes);
+        eprintln!(
+            "indefinite: λ {error:.1e} λmax, ΦᵀMΦ − I {gram:.1e}, ΦᵀKΦ − Λ {stiff:.1e}, \
+             residual {residual:.1e}"
+        );
+        assert_eq!(modes.eigenvalues.iter().filter(|&&l| l < 0.0).count(), 3);
+        assert!(error < 1e-14, "λ off by {error:e} λmax");
+        assert!(gram < 1e-10, "ΦᵀMΦ − I up to {gram:e}");
+        assert!(stiff < 1e-13 && residual < 1e-13, "{stiff:e}, {residual:e}");
+    }
+
     /// Two identical cantilevers side by side, coupled by a spring of stiffness `coupling`
     /// between the first one's tip and the second one's first node: every eigenvalue comes
     /// twice (coupling 0) or as a pair split by far less than the cluster gap. Each pair's
