@@ -45,9 +45,8 @@ impl Modes {
     /// only), and so is the direct problem's pencil: QR on A finds the eigenvalues alone, and
     /// the shapes come from inverse iteration on K − λ̂M within the band, O(n w²) per mode
     /// (dense QR with vectors for a small or wide-band matrix, or should it not converge).
-    /// [`Modes::at_rest`] and
-    /// [`Modes::at_speed`] go further: they replace the low modes' eigenvalues by Rayleigh
-    /// quotients with element-wise energies.
+    /// [`Modes::at_rest`] and [`Modes::at_speed`] go further: they replace the low modes'
+    /// eigenvalues by Rayleigh quotients with element-wise energies.
     pub fn try_solve(stiffness: &DMatrix<f64>, mass: &DMatrix<f64>) -> Option<Modes> {
         Modes::solve_split(stiffness, mass).map(|(modes, _)| modes)
     }
@@ -304,7 +303,8 @@ pub(crate) fn ascending_eigenvalues(a: &DMatrix<f64>) -> Option<DVector<f64>> {
 }
 
 /// As [`ascending_eigen`], by faer: Householder tridiagonalisation and implicit QR with the
-/// rotations accumulated, several times quicker than nalgebra's on matrices of a few hundred.
+/// rotations accumulated, 1.4 times quicker than nalgebra's on the subspace iteration's
+/// 171 × 171 problems (Model II, r = 20).
 /// Divide and conquer, faer's default above 128 rows, is turned off: its eigenpairs on the
 /// direct problem's A had residuals of 3.5e-8·λmax, where QR's are about 1e-15·λmax.
 pub(crate) fn ascending_eigen_qr(a: &DMatrix<f64>) -> Option<(DVector<f64>, DMatrix<f64>)> {
