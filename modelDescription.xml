@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleLinkPiezo"
-  guid="{43d23e91-8096-9e17-84a4-eb49051efeec}"
+  guid="{dcb4fe61-b3e0-32b7-fe69-4d586d5c0705}"
   description="Finite-element model of a horizontal flexible link on a servo motor, with a piezoelectric actuator near the root and a strain gauge (IMECS 2014 paper, Table I). Input the motor's angular acceleration and the actuator voltage; output the gauge strain."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -52,7 +52,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes, parameter changes and other notable events"/>
-    <Category name="logCalls" description="Every FMI function call and its arguments"/>
+    <Category name="logCalls" description="Every FMI function call and its arguments; off until fmi2SetDebugLogging names it, names logAll or passes no categories (loggingOn alone does not enable it)"/>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
     <Category name="logStatusError" description="Messages of calls that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal (always logged)"/>

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FlexibleLinkController"
-  guid="{804557fa-30d5-9cc4-98f6-9d31885fddbd}"
+  guid="{a88dcffb-9bae-ea87-236b-decf1632caa5}"
   description="Sampled-data vibration controller for the flexible link: reads the gauge strain and puts out the piezo actuator voltage by one of three laws (P, band-limited strain rate, positive position feedback), sampled every sample_period and clamped to [voltage_min, voltage_max]. A communication step must be a whole multiple of sample_period (it runs that many samples, the strain input held); any other step is refused with fmi2Error. In Model Exchange each sample is a time event, every sample_period from the start time."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -42,7 +42,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes, parameter changes and other notable events"/>
-    <Category name="logCalls" description="Every FMI function call and its arguments"/>
+    <Category name="logCalls" description="Every FMI function call and its arguments; off until fmi2SetDebugLogging names it, names logAll or passes no categories (loggingOn alone does not enable it)"/>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
     <Category name="logStatusError" description="Messages of calls that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal (always logged)"/>

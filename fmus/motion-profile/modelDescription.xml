@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MotionProfile"
-  guid="{43b068e4-8c39-9a87-1ef3-ae11a4a8c2a6}"
+  guid="{c552fb30-d85c-5530-228f-82d76827a45d}"
   description="Rest-to-rest motor-angle profile (cycloidal, bang-bang or trapezoidal velocity) of angle in duration from start_time. motor_acceleration at a communication point t is the mean of the profile's acceleration over [t, t + communication_step], so a plant that holds it over a step of that length reaches the profile's motor speed exactly. In Model Exchange motor_acceleration is the profile's acceleration at t, and the profile's corners are time events."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -40,7 +40,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes, parameter changes and other notable events"/>
-    <Category name="logCalls" description="Every FMI function call and its arguments"/>
+    <Category name="logCalls" description="Every FMI function call and its arguments; off until fmi2SetDebugLogging names it, names logAll or passes no categories (loggingOn alone does not enable it)"/>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
     <Category name="logStatusError" description="Messages of calls that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal (always logged)"/>

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ServoMotor"
-  guid="{fd4d6f9c-6cc6-9b6b-f7b5-bfd480da0d57}"
+  guid="{3cb46a78-18c7-a176-bf7f-9dc3c60f6b65}"
   description="Rigid-body position servo of the motor: motor_torque = J reference_acceleration + Kp (reference_angle - motor_angle) + Kd (reference_speed - motor_speed), clamped to [-torque_limit, torque_limit], with Kp = J wb^2 and Kd = 2 zeta J wb (wb = 2 pi bandwidth), sampled every sample_period and held between samples. A communication step must be a whole multiple of sample_period (it runs that many samples, the inputs held); any other step is refused with fmi2Error."
   version="0.1.0"
   generationTool="FlexibleLinkPiezo (hand-written description)"
@@ -36,7 +36,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes, parameter changes and other notable events"/>
-    <Category name="logCalls" description="Every FMI function call and its arguments"/>
+    <Category name="logCalls" description="Every FMI function call and its arguments; off until fmi2SetDebugLogging names it, names logAll or passes no categories (loggingOn alone does not enable it)"/>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
     <Category name="logStatusError" description="Messages of calls that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal (always logged)"/>

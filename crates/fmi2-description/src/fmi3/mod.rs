@@ -63,7 +63,9 @@ fn flag<'a>(flags: &'a [(String, String)], name: &str) -> Option<&'a str> {
 fn category_description(name: &str, fmi2: &str) -> String {
     match name {
         "logEvents" => "Mode changes, parameter changes and other notable events".into(),
-        "logCalls" => "Every FMI 3.0 function call".into(),
+        "logCalls" => "Every FMI 3.0 function call; off until fmi3SetDebugLogging names it, names \
+                       logAll or passes no categories (loggingOn alone does not enable it)"
+            .into(),
         "logStatusWarning" => "Messages of calls that return fmi3Warning".into(),
         "logStatusDiscard" => "Messages of calls that return fmi3Discard".into(),
         "logStatusError" => "Messages of calls that return fmi3Error (always logged)".into(),
