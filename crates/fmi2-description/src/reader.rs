@@ -38,6 +38,27 @@ fn attributes(e: &BytesStart<'_>) -> Result<BTreeMap<String, String>, Descriptio
 /// Attributes of an element, by name.
 type Attrs = BTreeMap<String, String>;
 
+/// One unknown of `<ModelStructure>` (FMI 2.0's `<Unknown index>` in a list, FMI 3.0's element
+/// named by its kind with a `valueReference`): recorded in the structure, and among the
+/// derivatives when it is one.
+fn push_unknown(
+    md: &mut ModelDescription,
+    kind: &str,
+    reference: String,
+    attrs: &Attrs,
+    derivative: bool,
+) {
+    if derivative {
+        md.derivatives.push(reference.clone());
+    }
+    md.structure.push(Unknown {
+        kind: kind.to_string(),
+        reference,
+        dependencies: attrs.get("dependencies").cloned(),
+        dependencies_kind: attrs.get("dependenciesKind").cloned(),
+    });
+}
+
 const TYPE_ELEMENTS: [&str; 5] = ["Real", "Integer", "Boolean", "String", "Enumeration"];
 
 /// The FMI 3.0 variable elements (each a variable itself, directly in `<ModelVariables>`).
@@ -167,27 +188,12 @@ impl ModelDescription {
                     if path.len() >= 2 && path[path.len() - 2] == "ModelStructure" =>
                 {
                     let reference = attrs.get("index").cloned().unwrap_or_default();
-                    if list == "Derivatives" {
-                        md.derivatives.push(reference.clone());
-                    }
-                    md.structure.push(Unknown {
-                        kind: list.to_string(),
-                        reference,
-                        dependencies: attrs.get("dependencies").cloned(),
-                        dependencies_kind: attrs.get("dependenciesKind").cloned(),
-                    });
+                    push_unknown(&mut md, list, reference, &attrs, list == "Derivatives");
                 }
                 (Some("ModelStructure"), kind) if FMI3_STRUCTURE.contains(&kind) => {
                     let reference = attrs.get("valueReference").cloned().unwrap_or_default();
-                    if kind == "ContinuousStateDerivative" {
-                        md.derivatives.push(reference.clone());
-                    }
-                    md.structure.push(Unknown {
-                        kind: kind.to_string(),
-                        reference,
-                        dependencies: attrs.get("dependencies").cloned(),
-                        dependencies_kind: attrs.get("dependenciesKind").cloned(),
-                    });
+                    let derivative = kind == "ContinuousStateDerivative";
+                    push_unknown(&mut md, kind, reference, &attrs, derivative);
                 }
                 (Some("ModelVariables"), t) if FMI3_TYPES.contains(&t) => {
                     let mut a = attrs.clone();

@@ -59,6 +59,27 @@ fn flag<'a>(flags: &'a [(String, String)], name: &str) -> Option<&'a str> {
         .map(|(_, v)| v.as_str())
 }
 
+/// The FMI 2.0 capability flags both interface elements carry, with their FMI 3.0 names.
+const SHARED_FLAGS: [(&str, &str); 4] = [
+    ("needsExecutionTool", "needsExecutionTool"),
+    (
+        "canBeInstantiatedOnlyOncePerProcess",
+        "canBeInstantiatedOnlyOncePerProcess",
+    ),
+    ("canGetAndSetFMUstate", "canGetAndSetFMUState"),
+    ("canSerializeFMUstate", "canSerializeFMUState"),
+];
+
+/// Writes each (FMI 2.0 name, FMI 3.0 name) flag the FMI 2.0 element `flags` sets, under its
+/// FMI 3.0 name.
+fn copy_flags(s: &mut String, flags: &[(String, String)], names: &[(&str, &str)]) {
+    for (fmi2, fmi3) in names {
+        if let Some(x) = flag(flags, fmi2) {
+            attr(s, fmi3, x);
+        }
+    }
+}
+
 /// The FMI 3.0 description of the category `name` of the FMI 2.0 one.
 fn category_description(name: &str, fmi2: &str) -> String {
     match name {
@@ -249,19 +270,7 @@ pub fn generate_fmi3(md: &ModelDescription) -> Result<String, String> {
             md.me_model_identifier.as_deref().unwrap_or(id),
         );
         let me = &md.me_flags;
-        for (fmi2, fmi3) in [
-            ("needsExecutionTool", "needsExecutionTool"),
-            (
-                "canBeInstantiatedOnlyOncePerProcess",
-                "canBeInstantiatedOnlyOncePerProcess",
-            ),
-            ("canGetAndSetFMUstate", "canGetAndSetFMUState"),
-            ("canSerializeFMUstate", "canSerializeFMUState"),
-        ] {
-            if let Some(x) = flag(me, fmi2) {
-                attr(&mut s, fmi3, x);
-            }
-        }
+        copy_flags(&mut s, me, &SHARED_FLAGS);
         let not_needed = flag(me, "completedIntegratorStepNotNeeded") == Some("true");
         attr(
             &mut s,
@@ -286,24 +295,18 @@ pub fn generate_fmi3(md: &ModelDescription) -> Result<String, String> {
     s.push_str("  <CoSimulation");
     attr(&mut s, "modelIdentifier", id);
     let cs = &md.cs_flags;
-    for (fmi2, fmi3) in [
-        ("needsExecutionTool", "needsExecutionTool"),
-        (
-            "canBeInstantiatedOnlyOncePerProcess",
-            "canBeInstantiatedOnlyOncePerProcess",
-        ),
-        ("canGetAndSetFMUstate", "canGetAndSetFMUState"),
-        ("canSerializeFMUstate", "canSerializeFMUState"),
-        (
-            "canHandleVariableCommunicationStepSize",
-            "canHandleVariableCommunicationStepSize",
-        ),
-        ("maxOutputDerivativeOrder", "maxOutputDerivativeOrder"),
-    ] {
-        if let Some(x) = flag(cs, fmi2) {
-            attr(&mut s, fmi3, x);
-        }
-    }
+    copy_flags(&mut s, cs, &SHARED_FLAGS);
+    copy_flags(
+        &mut s,
+        cs,
+        &[
+            (
+                "canHandleVariableCommunicationStepSize",
+                "canHandleVariableCommunicationStepSize",
+            ),
+            ("maxOutputDerivativeOrder", "maxOutputDerivativeOrder"),
+        ],
+    );
     // What the FMI 3.0 layer of the glue provides, whatever the FMI 2.0 flags say.
     for (name, value) in [
         ("providesDirectionalDerivatives", "false"),
